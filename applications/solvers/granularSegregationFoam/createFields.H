@@ -1,0 +1,93 @@
+// Bulk flow fields, the granular mixture and its species transport
+
+Info<< "Reading field p_rgh\n" << endl;
+volScalarField p_rgh
+(
+    IOobject
+    (
+        "p_rgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+#include "readGravitationalAcceleration.H"
+#include "readhRef.H"
+#include "gh.H"
+
+Info<< "Reading granularProperties\n" << endl;
+granularMixture mixture(mesh);
+
+// Bulk density (eq. 1a): kept by the mixture, old time needed by ddt(rho, U)
+const volScalarField& rho = mixture.rho();
+const_cast<volScalarField&>(rho).oldTime();
+
+// Viscous stress: the paper's eq. (1), div(mu grad U), or the full Newtonian
+// deviatoric stress, which adds div(mu dev2(T(grad U))) where mu varies
+const word viscousStress
+(
+    mixture.getOrDefault<word>("viscousStress", "paper")
+);
+if (viscousStress != "paper" && viscousStress != "full")
+{
+    FatalIOErrorInFunction(mixture)
+        << "Keyword 'viscousStress' in " << mixture.objectPath()
+        << " must be 'paper' or 'full', found '" << viscousStress << "'"
+        << nl << exit(FatalIOError);
+}
+
+granularSpeciesTransport species(mixture, phi);
+const surfaceScalarField& rhoPhi = species.rhoPhi();
+
+mixture.correctViscosity();
+
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    p_rgh + rho*gh
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
+
+if (p_rgh.needReference())
+{
+    p += dimensionedScalar
+    (
+        "p",
+        p.dimensions(),
+        pRefValue - getRefCellValue(p, pRefCell)
+    );
+    p_rgh = p - rho*gh;
+}
+
+mesh.setFluxRequired(p_rgh.name());
+
+#include "createFvOptions.H"

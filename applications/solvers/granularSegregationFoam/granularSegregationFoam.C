@@ -1,0 +1,110 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Application
+    granularSegregationFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    \brief Transient solver for the size segregation of an N-species
+    granular mixture flowing in air, after Christakis et al. (2002),
+    "Predictions of segregation of granular material with the aid of PHYSICA".
+
+    - Bulk momentum (eq. 1) of the variable-density incompressible mixture
+      with p_rgh and gravity from constant/g, solved with the PIMPLE
+      algorithm (PISO with nOuterCorrectors 1); rho_b and mu_b from the
+      species fractions (eqs. 1a, 1b).
+    - One transport equation per species (eq. 2), with the drift flux of the
+      runtime-selected segregationFlux model (eqs. 3, 4a-4c), solved bounded
+      and conservative by granularSpeciesTransport.
+    - PIMPLE { frozenFlow yes; } transports the species in the initial
+      velocity and flux without solving the momentum equation.
+
+    Each stage of a time step lives in its own file: speciesEqns.H (species
+    transport and mixture update), UEqn.H (momentum predictor), pEqn.H
+    (pressure corrector).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "granularMixture.H"
+#include "granularSpeciesTransport.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Segregation of a granular mixture of N species in air"
+        " (Christakis et al. 2002 continuum model)."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    // Species Courant number limit (advection + drift), see setDeltaT.H
+    scalar maxSpeciesCo
+    (
+        runTime.controlDict().getOrDefault<scalar>("maxSpeciesCo", maxCo)
+    );
+
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        while (pimple.loop())
+        {
+            if (pimple.firstIter())
+            {
+                #include "speciesEqns.H"
+            }
+
+            if (pimple.frozenFlow())
+            {
+                continue;
+            }
+
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

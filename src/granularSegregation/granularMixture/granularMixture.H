@@ -1,0 +1,230 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Class
+    Foam::granularMixture
+
+Description
+    \brief The bulk mixture of N granular species and air of Christakis et
+    al. (2002), read from constant/granularProperties.
+
+    Holds one solids-fraction field \c f.<name> per species, the total solids
+    fraction \f$ f = \sum_i f_i \f$, the bulk density and the bulk
+    pseudo-viscosity:
+    \f[
+        \rho_b = \sum_i f_i \rho_i + (1 - f) \rho_{air}, \qquad
+        \mu_b = f \mu_{gran} + (1 - f) \mu_{air}
+    \f]
+    The density is the paper's eq. (1a) generalised to one solids density per
+    species: with all \f$\rho_i\f$ equal it is eq. (1a) exactly, otherwise
+    \f$\rho_{gran} = \sum_i f_i\rho_i/f\f$.  The viscosity is eq. (1b), with
+    \f$\mu_{gran}\f$ from the selected granularViscosityModel.
+
+Usage
+    \verbatim
+    species     (fines coarse);
+    fines       { d 0.5e-3; rho 2100; }
+    coarse      { d 1e-3;   rho 2100; }
+    air         { rho 1.2; mu 1.8e-5; }
+    fMax        0.6;
+    solidsThreshold 1e-3;
+
+    granularViscosity { model constant; constantCoeffs { mu 1.2; } }
+    segregationFlux   { model composite; ... }
+    \endverbatim
+
+    \table
+        Property  | Description                              | Required | Default
+        species   | list of species names                    | yes |
+        \<name\>.d  | particle diameter [m], > 0              | yes |
+        \<name\>.rho| solids density [kg/m3], > 0             | yes |
+        air.rho   | air density [kg/m3]                      | yes |
+        air.mu    | air dynamic viscosity [Pa s]             | yes |
+        fMax      | maximum packing fraction, in (0, 1)      | yes |
+        solidsThreshold | f below which a cell counts as empty | no | 1e-3
+    \endtable
+
+SourceFiles
+    granularMixture.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularMixture_H
+#define granularMixture_H
+
+#include "IOdictionary.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "PtrList.H"
+#include "granularViscosityModel.H"
+#include "segregationFlux.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+
+/*---------------------------------------------------------------------------*\
+                        Class granularMixture Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularMixture
+:
+    public IOdictionary
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- Species names
+        wordList names_;
+
+        //- Particle diameters [m]
+        List<dimensionedScalar> d_;
+
+        //- Solids densities [kg/m3]
+        List<dimensionedScalar> rhos_;
+
+        //- Air density and viscosity
+        dimensionedScalar rhoAir_;
+        dimensionedScalar muAir_;
+
+        //- Maximum packing fraction
+        scalar fMax_;
+
+        //- Solids fraction below which a cell counts as empty
+        scalar fThreshold_;
+
+        //- Species solids fractions f.<name>
+        PtrList<volScalarField> fs_;
+
+        //- Total solids fraction
+        volScalarField f_;
+
+        //- Bulk density
+        volScalarField rho_;
+
+        //- Bulk viscosity
+        volScalarField mu_;
+
+        //- Granular pseudo-viscosity model
+        autoPtr<granularViscosityModel> viscosity_;
+
+        //- Segregation (drift) flux model
+        autoPtr<segregationFlux> segregation_;
+
+
+    // Private Member Functions
+
+        //- Read one positive dimensioned property of a species
+        dimensionedScalar readPositive
+        (
+            const dictionary& dict,
+            const word& key,
+            const dimensionSet& dims
+        ) const;
+
+        //- Check initial fields: 0 <= f_i, sum <= fMax
+        void checkFields() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("granularMixture");
+
+
+    // Constructors
+
+        //- Construct from mesh (reads constant/granularProperties and the
+        //- species fields from the start time)
+        explicit granularMixture(const fvMesh& mesh);
+
+        //- No copy construct
+        granularMixture(const granularMixture&) = delete;
+
+
+    //- Destructor
+    virtual ~granularMixture();
+
+
+    // Member Functions
+
+        // Access
+
+            const fvMesh& mesh() const { return mesh_; }
+
+            label nSpecies() const { return names_.size(); }
+
+            const wordList& names() const { return names_; }
+
+            //- Index of a species by name (-1 if not found)
+            label index(const word& name) const;
+
+            const dimensionedScalar& d(const label i) const { return d_[i]; }
+
+            const dimensionedScalar& rhoSpecies(const label i) const
+            {
+                return rhos_[i];
+            }
+
+            const dimensionedScalar& rhoAir() const { return rhoAir_; }
+            const dimensionedScalar& muAir() const { return muAir_; }
+
+            scalar fMax() const { return fMax_; }
+            scalar fThreshold() const { return fThreshold_; }
+
+            volScalarField& fi(const label i) { return fs_[i]; }
+            const volScalarField& fi(const label i) const { return fs_[i]; }
+
+            PtrList<volScalarField>& fs() { return fs_; }
+            const PtrList<volScalarField>& fs() const { return fs_; }
+
+            const volScalarField& f() const { return f_; }
+            const volScalarField& rho() const { return rho_; }
+            const volScalarField& mu() const { return mu_; }
+
+            //- Mass-weighted (Sauter-free) mean diameter of the solids
+            tmp<volScalarField> dMean() const;
+
+            const granularViscosityModel& viscosity() const
+            {
+                return *viscosity_;
+            }
+
+            segregationFlux& segregation() { return *segregation_; }
+            const segregationFlux& segregation() const
+            {
+                return *segregation_;
+            }
+
+            //- Bed indicator on faces: 1 where both sides hold material
+            tmp<surfaceScalarField> bedFaces() const;
+
+            //- Total mass of species i in the domain [kg]
+            scalar mass(const label i) const;
+
+
+        // Evolution
+
+            //- Update f, rho from the species fields
+            void correctDensity();
+
+            //- Update the viscosity model and mu
+            void correctViscosity();
+
+            //- Both of the above
+            void correct();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,716 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+\*---------------------------------------------------------------------------*/
+
+#include "granularSpeciesTransport.H"
+#include "segregationFlux.H"
+#include "fvCFD.H"
+#include "MULES.H"
+#include "upwind.H"
+#include "geometricOneField.H"
+#include "zeroField.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(granularSpeciesTransport, 0);
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Sum over faces of |flux| per cell, added to sumPhi
+static void addMagSum(const surfaceScalarField& F, scalarField& sumPhi)
+{
+    const fvMesh& mesh = F.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    forAll(own, facei)
+    {
+        const scalar m = mag(F[facei]);
+        sumPhi[own[facei]] += m;
+        sumPhi[nei[facei]] += m;
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const labelUList& fc = mesh.boundary()[patchi].faceCells();
+        const fvsPatchScalarField& Fp = F.boundaryField()[patchi];
+
+        forAll(fc, i)
+        {
+            sumPhi[fc[i]] += mag(Fp[i]);
+        }
+    }
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::granularSpeciesTransport::granularSpeciesTransport
+(
+    granularMixture& mixture,
+    const surfaceScalarField& phi
+)
+:
+    mixture_(mixture),
+    mesh_(mixture.mesh()),
+    phi_(phi),
+    air_
+    (
+        IOobject
+        (
+            "f.air",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        1 - mixture.f()
+    ),
+    alphaPhis_(mixture.nSpecies()),
+    rhoPhi_
+    (
+        IOobject
+        (
+            "rhoPhi",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        fvc::interpolate(mixture.rho())*phi
+    ),
+    sumPhiMax_(mesh_.nCells(), Zero),
+    nDriftLimited_(0)
+{
+    forAll(alphaPhis_, i)
+    {
+        alphaPhis_.set
+        (
+            i,
+            new surfaceScalarField
+            (
+                IOobject
+                (
+                    "alphaPhi." + mixture.names()[i],
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE
+                ),
+                mesh_,
+                dimensionedScalar(dimVolume/dimTime, Zero)
+            )
+        );
+    }
+
+    addMagSum(phi_, sumPhiMax_);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::granularSpeciesTransport::correctAir()
+{
+    air_ = 1 - mixture_.f();
+}
+
+
+void Foam::granularSpeciesTransport::advect()
+{
+    const label N = mixture_.nSpecies();
+    PtrList<volScalarField>& fs = mixture_.fs();
+    const scalar fMax = mixture_.fMax();
+    const scalar rDeltaT = 1.0/mesh_.time().deltaTValue();
+
+    const dictionary& controls = mesh_.solverDict(fs[0].name());
+    const scalar cAlpha = controls.getOrDefault<scalar>("cAlpha", 0);
+    const scalar fRef = controls.getOrDefault<scalar>("fCompression", fMax);
+
+    correctAir();
+    air_.oldTime();
+
+    const word fScheme("div(phi,f)");
+    const word rScheme("div(phirb,f)");
+
+    // High-resolution fluxes of the N species and air (last)
+    PtrList<surfaceScalarField> corrs(N + 1);
+
+    forAll(fs, i)
+    {
+        corrs.set
+        (
+            i,
+            new surfaceScalarField
+            (
+                "phiCorr." + mixture_.names()[i],
+                fvc::flux(phi_, fs[i], fScheme)
+            )
+        );
+    }
+    corrs.set
+    (
+        N,
+        new surfaceScalarField("phiCorr.air", fvc::flux(phi_, air_, fScheme))
+    );
+
+    // Free-surface compression of the total solids (interFoam's cAlpha),
+    // shared among the species in proportion to their fractions; air takes
+    // the opposite flux
+    if (cAlpha > 0)
+    {
+        const volScalarField& f = mixture_.f();
+        const surfaceScalarField phic(cAlpha*mag(phi_/mesh_.magSf()));
+        const volVectorField gradf(fvc::grad(f));
+        const surfaceVectorField gradff(fvc::interpolate(gradf));
+        const dimensionedScalar deltaN
+        (
+            "deltaN",
+            1e-8/cbrt(average(mesh_.V()))
+        );
+        const surfaceScalarField nHatf
+        (
+            (gradff/(mag(gradff) + deltaN)) & mesh_.Sf()
+        );
+        const surfaceScalarField phir(phic*nHatf);
+
+        const volScalarField voids(max(1 - f/fRef, scalar(0)));
+        const surfaceScalarField phirVoids(-fvc::flux(-phir, voids, rScheme));
+
+        forAll(fs, i)
+        {
+            tmp<surfaceScalarField> tc(fvc::flux(phirVoids, fs[i], rScheme));
+            corrs[i] += tc();
+            corrs[N] -= tc;
+        }
+    }
+
+    const label nCells = mesh_.nCells();
+    const scalarField fHi(nCells, fMax), fLo(nCells, Zero);
+    const scalarField airHi(nCells, 1.0), airLo(nCells, 1 - fMax);
+
+    forAll(fs, i)
+    {
+        MULES::limit
+        (
+            rDeltaT, geometricOneField(), fs[i], phi_, corrs[i],
+            zeroField(), zeroField(), fHi, fLo, true
+        );
+    }
+    MULES::limit
+    (
+        rDeltaT, geometricOneField(), air_, phi_, corrs[N],
+        zeroField(), zeroField(), airHi, airLo, true
+    );
+
+    MULES::limitSum(corrs);
+
+    const upwind<scalar> upwindPhi(mesh_, phi_);
+
+    forAll(fs, i)
+    {
+        surfaceScalarField& alphaPhi = alphaPhis_[i];
+        alphaPhi = corrs[i] + upwindPhi.flux(fs[i]);
+
+        MULES::explicitSolve
+        (
+            geometricOneField(), fs[i], alphaPhi, zeroField(), zeroField()
+        );
+    }
+
+    mixture_.correctDensity();
+}
+
+
+void Foam::granularSpeciesTransport::driftAndDiffuse()
+{
+    const label N = mixture_.nSpecies();
+    PtrList<volScalarField>& fs = mixture_.fs();
+    segregationFlux& seg = mixture_.segregation();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    const dimensionedScalar rDeltaT("rDeltaT", inv(dimTime), 1.0/deltaT);
+
+    bool any = false;
+    forAll(fs, i)
+    {
+        if (seg.hasDrift(i) || seg.D(i) > 0)
+        {
+            any = true;
+        }
+    }
+
+    if (!any)
+    {
+        return;
+    }
+
+    seg.correct();
+
+    const surfaceScalarField bed(mixture_.bedFaces());
+
+    PtrList<surfaceScalarField> F(N);
+
+    forAll(fs, i)
+    {
+        volScalarField& fi = fs[i];
+
+        F.set
+        (
+            i,
+            new surfaceScalarField
+            (
+                IOobject("phiSeg." + mixture_.names()[i], mesh_.time().timeName(), mesh_),
+                mesh_,
+                dimensionedScalar(dimVolume/dimTime, Zero)
+            )
+        );
+
+        if (seg.hasDrift(i))
+        {
+            const surfaceScalarField phiD(bed*seg.phiDrift(i));
+            F[i] = upwind<scalar>(mesh_, phiD).flux(fi);
+            addMagSum(phiD, sumPhiMax_);
+        }
+
+        const scalar D = seg.D(i);
+
+        if (D > 0)
+        {
+            const volScalarField fStar("fStar", fi);
+
+            const surfaceScalarField gamma
+            (
+                "Dface",
+                dimensionedScalar("D", dimArea/dimTime, D)
+               *fvc::interpolate(fi)*bed
+            );
+
+            fvScalarMatrix fEqn
+            (
+                fvm::Sp(rDeltaT, fi)
+              - fvm::laplacian(gamma, fi)
+             ==
+                rDeltaT*fStar
+              - fvc::div(F[i])
+            );
+
+            fEqn.solve();
+
+            F[i] -= gamma*fvc::snGrad(fi)*mesh_.magSf();
+
+            // Keep f* and apply the flux below: exact conservation
+            fi = fStar;
+        }
+    }
+
+    const label nIter =
+        mesh_.solverDict(fs[0].name()).getOrDefault<label>
+        (
+            "nDriftLimiterIter", 20
+        );
+
+    nDriftLimited_ = limitDrift(mixture_, F, deltaT, nIter);
+
+    forAll(fs, i)
+    {
+        volScalarField& fi = fs[i];
+        fi.primitiveFieldRef() -=
+            deltaT*fvc::surfaceIntegrate(F[i])().primitiveField();
+        fi.correctBoundaryConditions();
+
+        alphaPhis_[i] += F[i];
+    }
+
+    mixture_.correctDensity();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::granularSpeciesTransport::limitDrift
+(
+    const granularMixture& mixture,
+    PtrList<surfaceScalarField>& F,
+    const scalar deltaT,
+    const label nIter
+)
+{
+    const fvMesh& mesh = mixture.mesh();
+    const label N = mixture.nSpecies();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const scalarField& V = mesh.V();
+    const scalar fMax = mixture.fMax();
+    const scalarField& f = mixture.f().primitiveField();
+    const label nCells = mesh.nCells();
+
+    // Outflow limiter per species and cell: outflow <= content
+    PtrList<volScalarField> lamOut(N);
+
+    forAll(F, i)
+    {
+        lamOut.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject("lamOut", mesh.time().timeName(), mesh),
+                mesh,
+                dimensionedScalar("one", dimless, 1.0),
+                calculatedFvPatchScalarField::typeName
+            )
+        );
+
+        scalarField out(nCells, Zero);
+        const scalarField& Fi = F[i];
+
+        forAll(own, facei)
+        {
+            if (Fi[facei] > 0)
+            {
+                out[own[facei]] += Fi[facei];
+            }
+            else
+            {
+                out[nei[facei]] -= Fi[facei];
+            }
+        }
+
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
+
+            forAll(fc, j)
+            {
+                if (Fp[j] > 0)
+                {
+                    out[fc[j]] += Fp[j];
+                }
+            }
+        }
+
+        const scalarField& fi = mixture.fi(i).primitiveField();
+        scalarField& lo = lamOut[i].primitiveFieldRef();
+
+        forAll(lo, celli)
+        {
+            const scalar q = out[celli]*deltaT;
+            const scalar content = max(fi[celli], scalar(0))*V[celli];
+            lo[celli] = (q > content) ? content/q : 1.0;
+        }
+
+        lamOut[i].correctBoundaryConditions();
+    }
+
+    // Inflow limiter of solids per cell: f stays <= fMax
+    volScalarField lamIn
+    (
+        IOobject("lamIn", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        calculatedFvPatchScalarField::typeName
+    );
+    scalarField& li = lamIn.primitiveFieldRef();
+
+    // Face limiter of species i: donor's out-limiter, acceptor's in-limiter
+    auto faceLambdas = [&](PtrList<scalarField>& lamI, PtrList<FieldField<Field, scalar>>& lamB)
+    {
+        forAll(F, i)
+        {
+            const scalarField& Fi = F[i];
+            const scalarField& lo = lamOut[i].primitiveField();
+            scalarField& lf = lamI[i];
+
+            forAll(own, facei)
+            {
+                lf[facei] =
+                    (Fi[facei] > 0)
+                  ? min(lo[own[facei]], li[nei[facei]])
+                  : min(lo[nei[facei]], li[own[facei]]);
+            }
+
+            forAll(mesh.boundary(), patchi)
+            {
+                const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
+                scalarField& lp = lamB[i][patchi];
+
+                if (mesh.boundary()[patchi].coupled())
+                {
+                    const scalarField loP
+                    (
+                        lamOut[i].boundaryField()[patchi].patchInternalField()
+                    );
+                    const scalarField loN
+                    (
+                        lamOut[i].boundaryField()[patchi].patchNeighbourField()
+                    );
+                    const scalarField liP
+                    (
+                        lamIn.boundaryField()[patchi].patchInternalField()
+                    );
+                    const scalarField liN
+                    (
+                        lamIn.boundaryField()[patchi].patchNeighbourField()
+                    );
+
+                    forAll(lp, j)
+                    {
+                        lp[j] =
+                            (Fp[j] > 0)
+                          ? min(loP[j], liN[j])
+                          : min(loN[j], liP[j]);
+                    }
+                }
+                else
+                {
+                    const labelUList& fc =
+                        mesh.boundary()[patchi].faceCells();
+
+                    forAll(lp, j)
+                    {
+                        lp[j] = (Fp[j] > 0) ? lamOut[i][fc[j]] : 1.0;
+                    }
+                }
+            }
+        }
+    };
+
+    PtrList<scalarField> lamI(N);
+    PtrList<FieldField<Field, scalar>> lamB(N);
+    forAll(F, i)
+    {
+        lamI.set(i, new scalarField(own.size(), 1.0));
+        lamB.set(i, new FieldField<Field, scalar>(mesh.boundary().size()));
+        forAll(mesh.boundary(), patchi)
+        {
+            lamB[i].set
+            (
+                patchi,
+                new scalarField(mesh.boundary()[patchi].size(), 1.0)
+            );
+        }
+    }
+
+    // Solids in- and outflow per cell [m3] with the given face limiters;
+    // inflow either limited (useLamIn) or with donors' limits only
+    auto balance =
+        [&](scalarField& in, scalarField& out, const bool useLamIn)
+    {
+        in = 0;
+        out = 0;
+
+        forAll(F, i)
+        {
+            const scalarField& Fi = F[i];
+            const scalarField& lf = lamI[i];
+            const scalarField& lo = lamOut[i].primitiveField();
+
+            forAll(own, facei)
+            {
+                const scalar Ff = Fi[facei];
+                const label o = own[facei];
+                const label n = nei[facei];
+
+                if (Ff > 0)
+                {
+                    out[o] += lf[facei]*Ff;
+                    in[n] += (useLamIn ? lf[facei] : lo[o])*Ff;
+                }
+                else
+                {
+                    out[n] -= lf[facei]*Ff;
+                    in[o] -= (useLamIn ? lf[facei] : lo[n])*Ff;
+                }
+            }
+
+            forAll(mesh.boundary(), patchi)
+            {
+                const labelUList& fc = mesh.boundary()[patchi].faceCells();
+                const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
+                const scalarField& lp = lamB[i][patchi];
+
+                scalarField loN;
+                if (mesh.boundary()[patchi].coupled())
+                {
+                    loN = lamOut[i].boundaryField()[patchi].patchNeighbourField();
+                }
+                else
+                {
+                    loN.setSize(fc.size(), 1.0);
+                }
+
+                forAll(fc, j)
+                {
+                    if (Fp[j] > 0)
+                    {
+                        out[fc[j]] += lp[j]*Fp[j];
+                    }
+                    else
+                    {
+                        in[fc[j]] -= (useLamIn ? lp[j] : loN[j])*Fp[j];
+                    }
+                }
+            }
+        }
+
+        in *= deltaT;
+        out *= deltaT;
+    };
+
+    scalarField in(nCells), out(nCells), inUnlim(nCells), outDummy(nCells);
+    const scalar tol = 1e-12;
+    label nLimited = 0;
+    bool converged = false;
+
+    for (label iter = 0; iter <= nIter; ++iter)
+    {
+        faceLambdas(lamI, lamB);
+        balance(in, out, true);
+
+        label nViolated = 0;
+        forAll(li, celli)
+        {
+            if (f[celli]*V[celli] + in[celli] - out[celli] > (fMax + tol)*V[celli])
+            {
+                ++nViolated;
+            }
+        }
+        reduce(nViolated, sumOp<label>());
+
+        if (nViolated == 0)
+        {
+            converged = true;
+            break;
+        }
+
+        nLimited = max(nLimited, nViolated);
+
+        if (iter == nIter)
+        {
+            break;
+        }
+
+        balance(inUnlim, outDummy, false);
+
+        forAll(li, celli)
+        {
+            if
+            (
+                f[celli]*V[celli] + in[celli] - out[celli]
+              > (fMax + tol)*V[celli]
+            )
+            {
+                const scalar room = (fMax - f[celli])*V[celli] + out[celli];
+                li[celli] =
+                    min
+                    (
+                        li[celli],
+                        max(room, scalar(0))/max(inUnlim[celli], VSMALL)
+                    );
+            }
+        }
+        lamIn.correctBoundaryConditions();
+    }
+
+    if (!converged)
+    {
+        // Strict pass: inflow limited to the room left, outflow not counted
+        balance(inUnlim, outDummy, false);
+
+        forAll(li, celli)
+        {
+            if (inUnlim[celli] > 0)
+            {
+                const scalar room = (fMax - f[celli])*V[celli];
+                li[celli] =
+                    min(li[celli], max(room, scalar(0))/inUnlim[celli]);
+            }
+        }
+        lamIn.correctBoundaryConditions();
+        faceLambdas(lamI, lamB);
+
+        WarningInFunction
+            << "packing limiter did not converge in " << nIter
+            << " iterations; strict limiting applied" << endl;
+    }
+
+    forAll(F, i)
+    {
+        F[i].primitiveFieldRef() *= lamI[i];
+
+        forAll(mesh.boundary(), patchi)
+        {
+            F[i].boundaryFieldRef()[patchi] *= lamB[i][patchi];
+        }
+    }
+
+    return nLimited;
+}
+
+
+void Foam::granularSpeciesTransport::solve()
+{
+    sumPhiMax_ = 0;
+    addMagSum(phi_, sumPhiMax_);
+
+    advect();
+    driftAndDiffuse();
+
+    // Bulk mass flux consistent with the applied species fluxes: air carries
+    // the rest of phi
+    rhoPhi_ = phi_*mixture_.rhoAir();
+
+    forAll(alphaPhis_, i)
+    {
+        rhoPhi_ += alphaPhis_[i]*(mixture_.rhoSpecies(i) - mixture_.rhoAir());
+    }
+
+    if (nDriftLimited_ > 0)
+    {
+        Info<< "Packing limiter active in " << nDriftLimited_ << " cells"
+            << endl;
+    }
+
+    forAll(alphaPhis_, i)
+    {
+        const volScalarField& fi = mixture_.fi(i);
+        Info<< "Species " << mixture_.names()[i]
+            << ": mass = " << mixture_.mass(i)
+            << "  min = " << gMin(fi.primitiveField())
+            << "  max = " << gMax(fi.primitiveField()) << endl;
+    }
+    Info<< "Solids: max f = " << gMax(mixture_.f().primitiveField())
+        << " (fMax " << mixture_.fMax() << ")" << endl;
+}
+
+
+void Foam::granularSpeciesTransport::initRhoPhi()
+{
+    rhoPhi_ = fvc::interpolate(mixture_.rho())*phi_;
+}
+
+
+Foam::scalar Foam::granularSpeciesTransport::CourantNumber() const
+{
+    const scalar deltaT = mesh_.time().deltaTValue();
+
+    scalar Co = 0;
+    forAll(sumPhiMax_, celli)
+    {
+        Co = max(Co, sumPhiMax_[celli]/mesh_.V()[celli]);
+    }
+
+    return 0.5*returnReduce(Co, maxOp<scalar>())*deltaT;
+}
+
+
+// ************************************************************************* //

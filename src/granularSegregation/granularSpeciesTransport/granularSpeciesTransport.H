@@ -1,0 +1,182 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Class
+    Foam::granularSpeciesTransport
+
+Description
+    \brief Bounded, conservative solution of the species transport equations,
+    eq. (2) of Christakis et al. (2002), for all species of a granularMixture.
+
+    One time step is split into two stages, each in flux form, so that the
+    mass of every species changes only through boundary fluxes (closed
+    domains: to round-off):
+
+    1. Bulk advection as an N+1-phase problem (the N species and air): each
+       phase's high-resolution flux (scheme div(phi,f), plus an optional
+       interface-compression flux on the free surface) is limited with
+       MULES against its upwind flux (bounds 0 <= f_i <= fMax, air between
+       1 - fMax and 1), MULES::limitSum makes the corrections of all phases
+       add up to zero so that the phase fluxes sum to phi, and each species
+       is updated explicitly (MULES::explicitSolve).
+
+    2. Drift and diffusion: the advective drift flux phiDrift_i f_i,upwind of
+       the segregationFlux model (shear-induced, percolation) and the
+       diffusion flux -D_i f_i grad f_i, the latter obtained from an implicit
+       solve of
+       \f[ (f_i - f_i^*)/\Delta t - \nabla\cdot(D_i f_{i,f} \nabla f_i)
+           = -\nabla\cdot(\phi_{drift,i} f_i) \f]
+       Both vanish on non-coupled boundaries and on faces next to empty cells
+       (f < solidsThreshold).  The resulting face fluxes are then limited
+       face by face so that no species goes negative and the total solids
+       fraction does not exceed fMax (limitDrift: the outflow of a species
+       from a cell never exceeds its content; inflow of solids into a cell is
+       cut to the room left below fMax, iterated so that outflow through a
+       packed cell is counted, with a strict non-counting pass as a fallback),
+       and applied explicitly.
+
+    The net drift flux sum_i J_i is not forced to vanish: the paper does not
+    require it, and the volume it moves is exchanged with air (the bulk flux
+    phi stays divergence free).  Packing above fMax is prevented by the
+    limiter above, not by the model.
+
+    The fluxes actually applied are stored as alphaPhi.<name> (volumetric,
+    m3/s, averaged over the step) and give the bulk mass flux rhoPhi used by
+    the momentum equation and the outflow totals of the granularDischarge
+    function object, so the mass balance closes to round-off.
+
+Usage
+    Controls in system/fvSolution:
+    \verbatim
+    solvers
+    {
+        "f\..*"
+        {
+            solver          PBiCGStab;   // for the implicit diffusion
+            preconditioner  DILU;
+            tolerance       1e-12;
+            relTol          0;
+            nLimiterIter    3;          // MULES
+            cAlpha          0;          // free-surface compression (0: off)
+            fCompression    0.6;        // solids fraction of a full bed
+            nDriftLimiterIter 20;
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    granularSpeciesTransport.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularSpeciesTransport_H
+#define granularSpeciesTransport_H
+
+#include "granularMixture.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                   Class granularSpeciesTransport Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularSpeciesTransport
+{
+    // Private Data
+
+        granularMixture& mixture_;
+
+        const fvMesh& mesh_;
+
+        //- Bulk volumetric flux
+        const surfaceScalarField& phi_;
+
+        //- Air fraction 1 - f, as a phase for MULES
+        volScalarField air_;
+
+        //- Species fluxes applied in the last step [m3/s]
+        PtrList<surfaceScalarField> alphaPhis_;
+
+        //- Bulk mass flux consistent with the species fluxes [kg/s]
+        surfaceScalarField rhoPhi_;
+
+        //- Per cell: max over species of sum_faces |phi + phiDrift_i|
+        scalarField sumPhiMax_;
+
+        //- Statistics of the last step
+        label nDriftLimited_;
+
+
+    // Private Member Functions
+
+        //- Bulk advection stage
+        void advect();
+
+        //- Drift and diffusion stage
+        void driftAndDiffuse();
+
+        //- Update air = 1 - f including the boundary values
+        void correctAir();
+
+
+public:
+
+    //- Runtime type information
+    ClassName("granularSpeciesTransport");
+
+
+    // Constructors
+
+        granularSpeciesTransport
+        (
+            granularMixture& mixture,
+            const surfaceScalarField& phi
+        );
+
+        //- No copy construct
+        granularSpeciesTransport(const granularSpeciesTransport&) = delete;
+
+
+    // Member Functions
+
+        //- Advance all species by one time step (uses the old-time fields)
+        void solve();
+
+        //- Species Courant number of the last step's fluxes for deltaT
+        scalar CourantNumber() const;
+
+        const surfaceScalarField& alphaPhi(const label i) const
+        {
+            return alphaPhis_[i];
+        }
+
+        const surfaceScalarField& rhoPhi() const { return rhoPhi_; }
+
+        //- Recompute rhoPhi from phi and the current fields (first-order,
+        //- for start-up before the first species step)
+        void initRhoPhi();
+
+        //- Limit face fluxes F (one per species, m3/s) so that over deltaT
+        //- no species becomes negative and sum f_i does not exceed fMax,
+        //- starting from the current fields.  Returns the number of cells
+        //- where the packing limit acted.
+        static label limitDrift
+        (
+            const granularMixture& mixture,
+            PtrList<surfaceScalarField>& F,
+            const scalar deltaT,
+            const label nIter
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Class
+    Foam::granularViscosityModel
+
+Description
+    \brief Base class of the granular pseudo-viscosity models, mu_gran of
+    eq. (1b) of Christakis et al. (2002).
+
+    A model owns a reference to the mixture and can look up any field of the
+    case (U, p, ...) in correct(), so pressure- and shear-rate-dependent
+    models (mu(I) rheology) fit the same interface.
+
+Usage
+    In constant/granularProperties:
+    \verbatim
+    granularViscosity
+    {
+        model       constant;
+        constantCoeffs { mu 1.2; }
+    }
+    \endverbatim
+
+SourceFiles
+    granularViscosityModel.C
+    granularViscosityModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularViscosityModel_H
+#define granularViscosityModel_H
+
+#include "dictionary.H"
+#include "volFields.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class granularMixture;
+
+/*---------------------------------------------------------------------------*\
+                   Class granularViscosityModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularViscosityModel
+{
+protected:
+
+    // Protected Data
+
+        //- The model's coefficients (<model>Coeffs)
+        dictionary coeffs_;
+
+        //- The mixture
+        const granularMixture& mixture_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("granularViscosityModel");
+
+
+    // Declare runtime constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            granularViscosityModel,
+            dictionary,
+            (
+                const dictionary& dict,
+                const granularMixture& mixture
+            ),
+            (dict, mixture)
+        );
+
+
+    // Constructors
+
+        granularViscosityModel
+        (
+            const word& type,
+            const dictionary& dict,
+            const granularMixture& mixture
+        );
+
+        //- No copy construct
+        granularViscosityModel(const granularViscosityModel&) = delete;
+
+
+    // Selectors
+
+        static autoPtr<granularViscosityModel> New
+        (
+            const dictionary& dict,
+            const granularMixture& mixture
+        );
+
+
+    //- Destructor
+    virtual ~granularViscosityModel() = default;
+
+
+    // Member Functions
+
+        //- Granular pseudo-viscosity [Pa s]
+        virtual tmp<volScalarField> muGran() const = 0;
+
+        //- Update from the current flow (called once per outer corrector)
+        virtual void correct() {}
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+\*---------------------------------------------------------------------------*/
+
+#include "composite.H"
+#include "granularMixture.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace segregationFluxes
+{
+    defineTypeNameAndDebug(composite, 0);
+    addToRunTimeSelectionTable(segregationFlux, composite, dictionary);
+}
+}
+
+Foam::segregationFluxes::composite::composite
+(
+    const dictionary& dict,
+    const granularMixture& mixture
+)
+:
+    segregationFlux(typeName, dict, mixture)
+{
+    const wordList names(coeffs_.get<wordList>("mechanisms"));
+
+    forAll(names, i)
+    {
+        if (names[i] == typeName || names.find(names[i]) != i)
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Keyword 'mechanisms' in " << coeffs_.name()
+                << ": '" << names[i] << "' is repeated or is 'composite'"
+                << nl << exit(FatalIOError);
+        }
+    }
+
+    mechanisms_.setSize(names.size());
+
+    forAll(names, i)
+    {
+        Info<< "    mechanism " << names[i] << endl;
+        mechanisms_.set(i, segregationFlux::New(names[i], dict, mixture));
+    }
+}
+
+
+void Foam::segregationFluxes::composite::correct()
+{
+    forAll(mechanisms_, m)
+    {
+        mechanisms_[m].correct();
+    }
+}
+
+
+bool Foam::segregationFluxes::composite::hasDrift(const label i) const
+{
+    forAll(mechanisms_, m)
+    {
+        if (mechanisms_[m].hasDrift(i))
+        {
+            return true;
+        }
+    }
+
+    return false;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationFluxes::composite::phiDrift(const label i) const
+{
+    tmp<surfaceScalarField> tphi(zeroFlux("phiDrift." + mixture_.names()[i]));
+
+    forAll(mechanisms_, m)
+    {
+        if (mechanisms_[m].hasDrift(i))
+        {
+            tphi.ref() += mechanisms_[m].phiDrift(i);
+        }
+    }
+
+    return tphi;
+}
+
+
+Foam::scalar Foam::segregationFluxes::composite::D(const label i) const
+{
+    scalar D = 0;
+
+    forAll(mechanisms_, m)
+    {
+        D += mechanisms_[m].D(i);
+    }
+
+    return D;
+}
+
+// ************************************************************************* //

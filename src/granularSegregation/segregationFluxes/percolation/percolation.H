@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Class
+    Foam::segregationFluxes::percolation
+
+Description
+    \brief Gravity-driven percolation of the fines through the coarse
+    matrix, eq. (4c):
+    \f[
+        v_{P,i} = K_i \, \varepsilon \left(1 - \frac{d_i}{d_c}\right) g,
+        \qquad \varepsilon = 1 - f
+    \f]
+    with \f$d_c\f$ the diameter of the coarse species.  For the paper's binary
+    mixture this is eq. (4c) with \f$d_1/d_2\f$ the fines-to-coarse diameter
+    ratio; with more species every species with \f$K_i > 0\f$ percolates
+    through the coarse one.  The face flux is
+    \f$ K_i (1 - d_i/d_c)\, \varepsilon_f\, (g \cdot S_f) \f$: it acts only
+    across faces with a component along gravity, as the paper notes.
+    \f$K\f$ of the coarse species must be zero, and every species with
+    \f$K_i > 0\f$ must be smaller than the coarse one; both are checked.
+
+Usage
+    \verbatim
+    percolationCoeffs
+    {
+        coarse  coarse;                     // optional: default the largest
+        K       { fines 1e-10; coarse 0; }  // [s], >= 0, every species
+    }
+    \endverbatim
+
+SourceFiles
+    percolation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef segregationFluxes_percolation_H
+#define segregationFluxes_percolation_H
+
+#include "segregationFlux.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace segregationFluxes
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class percolation Declaration
+\*---------------------------------------------------------------------------*/
+
+class percolation
+:
+    public segregationFlux
+{
+    // Private Data
+
+        //- Percolation coefficient per species [s]
+        scalarList K_;
+
+        //- Index of the coarse species
+        label coarse_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("percolation");
+
+
+    // Constructors
+
+        percolation(const dictionary& dict, const granularMixture& mixture);
+
+
+    //- Destructor
+    virtual ~percolation() = default;
+
+
+    // Member Functions
+
+        virtual bool hasDrift(const label i) const { return K_[i] > 0; }
+
+        virtual tmp<surfaceScalarField> phiDrift(const label i) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace segregationFluxes
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,173 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Class
+    Foam::segregationFlux
+
+Description
+    \brief Base class of the segregation (drift) flux models of Christakis et
+    al. (2002), eq. (3): \f$ J_i = f_i (v_{D,i} + v_{S,i} + v_{P,i}) \f$.
+
+    For species i a model gives
+    - phiDrift(i): the face flux \f$ (v_{S,i} + v_{P,i})_f \cdot S_f \f$
+      [m3/s] of the advective drift velocities; the species equation
+      multiplies it by the upwind value of \f$ f_i \f$;
+    - D(i): the diffusion coefficient \f$ D_i \f$ [m2/s] of eq. (4a); the
+      species equation discretises \f$ -D_i f_i \nabla f_i \f$ implicitly as
+      fvm::laplacian(D_i f_{i,f}, f_i).
+
+    Drift and diffusion vanish on every non-coupled boundary (walls, wedges,
+    symmetry planes, inlets and outlets: material leaves only with the bulk),
+    and on faces next to empty cells; that is applied by the species equation
+    through granularMixture::bedFaces().
+
+Usage
+    In constant/granularProperties:
+    \verbatim
+    segregationFlux
+    {
+        model       composite;
+        compositeCoeffs { mechanisms (diffusion shearInduced percolation); }
+        diffusionCoeffs    { D   { fines 6.5e-8; coarse 2.8e-7; } }
+        shearInducedCoeffs { eta { fines 2.1e-7; coarse 2.5e-6; } U0 1e-4; }
+        percolationCoeffs  { fines fines; coarse coarse; K 1e-10; }
+    }
+    \endverbatim
+
+SourceFiles
+    segregationFlux.C
+    segregationFluxNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef segregationFlux_H
+#define segregationFlux_H
+
+#include "dictionary.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class granularMixture;
+
+/*---------------------------------------------------------------------------*\
+                       Class segregationFlux Declaration
+\*---------------------------------------------------------------------------*/
+
+class segregationFlux
+{
+protected:
+
+    // Protected Data
+
+        //- The model's coefficients (<model>Coeffs)
+        dictionary coeffs_;
+
+        //- The mixture
+        const granularMixture& mixture_;
+
+
+    // Protected Member Functions
+
+        //- Read a non-negative coefficient per species from the
+        //- sub-dictionary 'key' of the coefficients, with dimensions
+        scalarList readSpeciesCoeffs
+        (
+            const word& key,
+            const dimensionSet& dims
+        ) const;
+
+        //- A zero face flux field
+        tmp<surfaceScalarField> zeroFlux(const word& name) const;
+
+        //- Zero the flux on non-coupled boundary patches
+        static void zeroBoundaries(surfaceScalarField& phi);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("segregationFlux");
+
+
+    // Declare runtime constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            segregationFlux,
+            dictionary,
+            (
+                const dictionary& dict,
+                const granularMixture& mixture
+            ),
+            (dict, mixture)
+        );
+
+
+    // Constructors
+
+        //- Construct from the model type, the segregationFlux dictionary and
+        //- the mixture; requires <type>Coeffs when needCoeffs
+        segregationFlux
+        (
+            const word& type,
+            const dictionary& dict,
+            const granularMixture& mixture,
+            const bool needCoeffs = true
+        );
+
+        //- No copy construct
+        segregationFlux(const segregationFlux&) = delete;
+
+
+    // Selectors
+
+        //- Select the model named by the 'model' keyword of dict
+        static autoPtr<segregationFlux> New
+        (
+            const dictionary& dict,
+            const granularMixture& mixture
+        );
+
+        //- Select a model by type name, coefficients from dict
+        static autoPtr<segregationFlux> New
+        (
+            const word& modelType,
+            const dictionary& dict,
+            const granularMixture& mixture
+        );
+
+
+    //- Destructor
+    virtual ~segregationFlux() = default;
+
+
+    // Member Functions
+
+        //- Update velocity-dependent terms (once per outer corrector)
+        virtual void correct() {}
+
+        //- Does species i have an advective drift (v_S or v_P)?
+        virtual bool hasDrift(const label i) const { return false; }
+
+        //- Face flux (v_S,i + v_P,i)_f . S_f [m3/s]
+        virtual tmp<surfaceScalarField> phiDrift(const label i) const;
+
+        //- Diffusion coefficient D_i [m2/s] of eq. (4a)
+        virtual scalar D(const label i) const { return 0; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,85 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+\*---------------------------------------------------------------------------*/
+
+#include "shearInduced.H"
+#include "granularMixture.H"
+#include "fvc.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace segregationFluxes
+{
+    defineTypeNameAndDebug(shearInduced, 0);
+    addToRunTimeSelectionTable(segregationFlux, shearInduced, dictionary);
+}
+}
+
+Foam::segregationFluxes::shearInduced::shearInduced
+(
+    const dictionary& dict,
+    const granularMixture& mixture
+)
+:
+    segregationFlux(typeName, dict, mixture),
+    eta_(readSpeciesCoeffs("eta", dimArea/dimTime)),
+    U0_(dimensionedScalar::lookupOrDefault("U0", coeffs_, dimVelocity, 1e-4).value()),
+    UName_(coeffs_.getOrDefault<word>("U", "U"))
+{
+    if (U0_ <= 0)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword 'U0' in " << coeffs_.name()
+            << " must be > 0 (it regularises 1/|U|), found " << U0_ << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::segregationFluxes::shearInduced::correct()
+{
+    const fvMesh& mesh = mixture_.mesh();
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+
+    const vector ones(1, 1, 1);
+    const dimensionedScalar U0("U0", dimVelocity, U0_);
+
+    tmp<volVectorField> tdir
+    (
+        (fvc::grad(U) & ones)/(mag(U) + U0)
+    );
+
+    if (shearDir_.valid())
+    {
+        shearDir_() = tdir;
+    }
+    else
+    {
+        shearDir_.reset(tdir.ptr());
+        shearDir_->rename("shearInducedDirection");
+    }
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationFluxes::shearInduced::phiDrift(const label i) const
+{
+    if (!shearDir_.valid())
+    {
+        const_cast<shearInduced&>(*this).correct();
+    }
+
+    const dimensionedScalar eta("eta", dimArea/dimTime, eta_[i]);
+
+    tmp<surfaceScalarField> tphi
+    (
+        eta*(fvc::interpolate(shearDir_()) & mixture_.mesh().Sf())
+    );
+    tphi.ref().rename("phiShear." + mixture_.names()[i]);
+    zeroBoundaries(tphi.ref());
+
+    return tphi;
+}
+
+// ************************************************************************* //
