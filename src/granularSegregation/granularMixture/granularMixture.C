@@ -194,8 +194,8 @@ Foam::granularMixture::granularMixture(const fvMesh& mesh)
         }
 
         const dictionary& sDict = subDict(name);
-        d_[i] = readPositive(sDict, "d", dimLength);
-        rhos_[i] = readPositive(sDict, "rho", dimDensity);
+        d_[i] = readPositive(sDict, "d", dimLength).value();
+        rhos_[i] = readPositive(sDict, "rho", dimDensity).value();
 
         IOobject fHeader
         (
@@ -227,8 +227,8 @@ Foam::granularMixture::granularMixture(const fvMesh& mesh)
         << ", fMax " << fMax_ << nl;
     forAll(names_, i)
     {
-        Info<< "    " << names_[i] << ": d = " << d_[i].value()
-            << " m, rho = " << rhos_[i].value() << " kg/m3, mass = "
+        Info<< "    " << names_[i] << ": d = " << d_[i]
+            << " m, rho = " << rhos_[i] << " kg/m3, mass = "
             << mass(i) << " kg" << nl;
     }
     Info<< endl;
@@ -269,7 +269,7 @@ Foam::tmp<Foam::volScalarField> Foam::granularMixture::dMean() const
 
     forAll(fs_, i)
     {
-        tnum.ref() += fs_[i]*d_[i];
+        tnum.ref() += fs_[i]*d(i);
         den += fs_[i];
     }
 
@@ -331,7 +331,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularMixture::bedFaces() const
 
 Foam::scalar Foam::granularMixture::mass(const label i) const
 {
-    return rhos_[i].value()*gSum(fs_[i].primitiveField()*mesh_.V().field());
+    return rhos_[i]*gSum(fs_[i].primitiveField()*mesh_.V().field());
 }
 
 
@@ -343,7 +343,7 @@ void Foam::granularMixture::correctDensity()
     forAll(fs_, i)
     {
         f_ += fs_[i];
-        rho_ += fs_[i]*(rhos_[i] - rhoAir_);
+        rho_ += fs_[i]*(rhoSpecies(i) - rhoAir_);
     }
 }
 

@@ -81,10 +81,10 @@ class granularMixture
         wordList names_;
 
         //- Particle diameters [m]
-        List<dimensionedScalar> d_;
+        scalarList d_;
 
         //- Solids densities [kg/m3]
-        List<dimensionedScalar> rhos_;
+        scalarList rhos_;
 
         //- Air density and viscosity
         dimensionedScalar rhoAir_;
@@ -162,11 +162,16 @@ public:
             //- Index of a species by name (-1 if not found)
             label index(const word& name) const;
 
-            const dimensionedScalar& d(const label i) const { return d_[i]; }
-
-            const dimensionedScalar& rhoSpecies(const label i) const
+            //- Particle diameter of species i [m]
+            dimensionedScalar d(const label i) const
             {
-                return rhos_[i];
+                return dimensionedScalar("d", dimLength, d_[i]);
+            }
+
+            //- Solids density of species i [kg/m3]
+            dimensionedScalar rhoSpecies(const label i) const
+            {
+                return dimensionedScalar("rho", dimDensity, rhos_[i]);
             }
 
             const dimensionedScalar& rhoAir() const { return rhoAir_; }
