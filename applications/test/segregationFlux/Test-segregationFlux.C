@@ -1,0 +1,119 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Application
+    Test-segregationFlux
+
+Description
+    \brief Writes the drift face fluxes and diffusion coefficients of the
+    selected segregationFlux model for the fields of the start time, for
+    checks against hand or numpy calculations (tests/test_models.py).
+
+    Output: postProcessing/segregationFlux.csv with one row per face
+    (internal faces first, then boundary faces): face, owner, neighbour
+    (-1 on boundaries), patch (-1 internal), Cf, Sf and phiDrift.<species>;
+    and postProcessing/segregationFluxD.csv with D per species.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "granularMixture.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "readGravitationalAcceleration.H"
+
+    volVectorField U
+    (
+        IOobject
+        (
+            "U",
+            runTime.timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh
+    );
+
+    granularMixture mixture(mesh);
+    segregationFlux& seg = mixture.segregation();
+    seg.correct();
+
+    const label N = mixture.nSpecies();
+    PtrList<surfaceScalarField> phis(N);
+    forAll(phis, i)
+    {
+        phis.set(i, seg.phiDrift(i).ptr());
+    }
+
+    mkDir(runTime.path()/"postProcessing");
+    OFstream os(runTime.path()/"postProcessing"/"segregationFlux.csv");
+    os.precision(17);
+
+    os  << "face,owner,neighbour,patch,Cx,Cy,Cz,Sx,Sy,Sz";
+    forAll(phis, i)
+    {
+        os << ",phiDrift." << mixture.names()[i];
+    }
+    os << nl;
+
+    const surfaceVectorField& Cf = mesh.Cf();
+    const surfaceVectorField& Sf = mesh.Sf();
+
+    for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
+    {
+        os  << facei << ',' << mesh.owner()[facei] << ','
+            << mesh.neighbour()[facei] << ",-1";
+        for (direction d = 0; d < 3; ++d) os << ',' << Cf[facei][d];
+        for (direction d = 0; d < 3; ++d) os << ',' << Sf[facei][d];
+        forAll(phis, i) os << ',' << phis[i][facei];
+        os << nl;
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& p = mesh.boundary()[patchi];
+        forAll(p, j)
+        {
+            os  << p.start() + j << ',' << p.faceCells()[j] << ",-1,"
+                << patchi;
+            for (direction d = 0; d < 3; ++d)
+            {
+                os << ',' << Cf.boundaryField()[patchi][j][d];
+            }
+            for (direction d = 0; d < 3; ++d)
+            {
+                os << ',' << Sf.boundaryField()[patchi][j][d];
+            }
+            forAll(phis, i)
+            {
+                os << ',' << phis[i].boundaryField()[patchi][j];
+            }
+            os << nl;
+        }
+    }
+
+    OFstream osD(runTime.path()/"postProcessing"/"segregationFluxD.csv");
+    osD.precision(17);
+    osD << "species,D" << nl;
+    forAll(phis, i)
+    {
+        osD << mixture.names()[i] << ',' << seg.D(i) << nl;
+    }
+
+    Info<< "Wrote " << os.name() << " and " << osD.name() << nl << "End" << nl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,135 @@
+"""Parametric axisymmetric hopper (cylinder over a cone) as a blockMesh
+wedge mesh.
+
+The hopper axis is z, the orifice at z = 0, the cylinder-cone switch point at
+z = coneHeight.  The slice spans +-sliceAngle/2 about the x-z plane; its two
+sides are OpenFOAM wedge patches (front, back).  Patches: orifice (bottom),
+walls (cone and cylinder), top (open top of the cylinder), front, back.
+
+Usage: /usr/bin/python3 -m gsf.hopper CASE [--cylinder-height 0.063 ...]
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+HEADER = """FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    location    "system";
+    object      blockMeshDict;
+}
+"""
+
+
+@dataclass
+class Hopper:
+    """Dimensions in metres, angles in degrees."""
+
+    cylinder_diameter: float = 0.105
+    cylinder_height: float = 0.063
+    orifice_diameter: float = 0.025
+    half_angle: float = 30.0
+    slice_angle: float = 5.0
+
+    @property
+    def cone_height(self) -> float:
+        dr = 0.5 * (self.cylinder_diameter - self.orifice_diameter)
+        return dr / math.tan(math.radians(self.half_angle))
+
+    @property
+    def height(self) -> float:
+        return self.cone_height + self.cylinder_height
+
+    def radius_at(self, z: float) -> float:
+        """Wall radius at height z above the orifice."""
+        r0 = 0.5 * self.orifice_diameter
+        R = 0.5 * self.cylinder_diameter
+        if z >= self.cone_height:
+            return R
+        return r0 + (R - r0) * max(z, 0.0) / self.cone_height
+
+    def volume_2pi(self) -> float:
+        """Volume of the full 360 degree hopper [m3]."""
+        r0 = 0.5 * self.orifice_diameter
+        R = 0.5 * self.cylinder_diameter
+        hc = self.cone_height
+        cone = math.pi * hc / 3 * (R * R + R * r0 + r0 * r0)
+        return cone + math.pi * R * R * self.cylinder_height
+
+
+def block_mesh_dict(h: Hopper, nr: int, nz_cone: int, nz_cyl: int) -> str:
+    """blockMeshDict text of the wedge mesh: two collapsed-hex blocks."""
+    t = math.radians(0.5 * h.slice_angle)
+    c, s = math.cos(t), math.sin(t)
+    r0 = 0.5 * h.orifice_diameter
+    R = 0.5 * h.cylinder_diameter
+    hc, H = h.cone_height, h.height
+    pts = [
+        (0, 0, 0), (r0 * c, -r0 * s, 0), (r0 * c, r0 * s, 0),          # 0 1 2
+        (0, 0, hc), (R * c, -R * s, hc), (R * c, R * s, hc),           # 3 4 5
+        (0, 0, H), (R * c, -R * s, H), (R * c, R * s, H),              # 6 7 8
+    ]
+    verts = "\n".join(f"    ({x:.12g} {y:.12g} {z:.12g})" for x, y, z in pts)
+    return HEADER + f"""
+scale 1;
+
+vertices
+(
+{verts}
+);
+
+blocks
+(
+    hex (0 1 2 0 3 4 5 3) ({nr} 1 {nz_cone}) simpleGrading (1 1 1)
+    hex (3 4 5 3 6 7 8 6) ({nr} 1 {nz_cyl}) simpleGrading (1 1 1)
+);
+
+edges ();
+
+boundary
+(
+    orifice {{ type patch; faces ((0 2 1 0)); }}
+    top     {{ type patch; faces ((6 7 8 6)); }}
+    walls   {{ type wall;  faces ((1 2 5 4) (4 5 8 7)); }}
+    front   {{ type wedge; faces ((0 1 4 3) (3 4 7 6)); }}
+    back    {{ type wedge; faces ((0 3 5 2) (3 6 8 5)); }}
+);
+
+mergePatchPairs ();
+"""
+
+
+def cells_for(h: Hopper, dr: float) -> tuple[int, int, int]:
+    """Radial and axial cell counts for a target cell size dr [m]."""
+    nr = max(2, round(0.5 * h.cylinder_diameter / dr))
+    return nr, max(2, round(h.cone_height / dr)), max(2, round(h.cylinder_height / dr))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="Write a hopper wedge blockMeshDict.")
+    ap.add_argument("case", type=Path, help="case folder (system/ is written)")
+    ap.add_argument("--cylinder-diameter", type=float, default=0.105)
+    ap.add_argument("--cylinder-height", type=float, default=0.063)
+    ap.add_argument("--orifice-diameter", type=float, default=0.025)
+    ap.add_argument("--half-angle", type=float, default=30.0, help="cone half-angle [deg]")
+    ap.add_argument("--slice-angle", type=float, default=5.0, help="wedge angle [deg]")
+    ap.add_argument("--cell-size", type=float, default=0.005, help="target cell size [m]")
+    args = ap.parse_args(argv)
+
+    h = Hopper(args.cylinder_diameter, args.cylinder_height, args.orifice_diameter,
+               args.half_angle, args.slice_angle)
+    nr, nzc, nzy = cells_for(h, args.cell_size)
+    out = args.case / "system" / "blockMeshDict"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(block_mesh_dict(h, nr, nzc, nzy))
+    print(f"{out}: cone height {h.cone_height:.4f} m, cells {nr} x ({nzc} + {nzy})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
