@@ -243,9 +243,11 @@ def block_mesh_box(
         "left": "(0 4 7 3)", "right": "(1 2 6 5)", "bottom": "(0 3 2 1)",
         "top": "(4 5 6 7)", "front": "(0 1 5 4)", "back": "(3 7 6 2)",
     }
-    text = patches
-    for k, f in faces.items():
-        text = re.sub(r"(?<=[( ])" + k + r"(?=[ )])", f, text)
+    def expand(m: re.Match) -> str:
+        names = m.group(1).split()
+        return "faces (" + " ".join(faces.get(n, n) for n in names) + ")"
+
+    text = re.sub(r"faces\s*\(([a-z ]+)\)", expand, patches)
     verts = "\n".join(f"    ({a:.12g} {b:.12g} {c:.12g})" for a, b, c in v)
     case.write(
         "system/blockMeshDict",

@@ -94,8 +94,8 @@ def fv_solution(
 {{
     "f\\..*"
     {{
-        solver          PBiCGStab;
-        preconditioner  DILU;
+        solver          PCG;          // implicit diffusion: symmetric
+        preconditioner  DIC;
         tolerance       1e-14;
         relTol          0;
         nLimiterIter    5;

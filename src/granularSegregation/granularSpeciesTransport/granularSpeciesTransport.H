@@ -52,8 +52,8 @@ Usage
     {
         "f\..*"
         {
-            solver          PBiCGStab;   // for the implicit diffusion
-            preconditioner  DILU;
+            solver          PCG;        // implicit diffusion (symmetric)
+            preconditioner  DIC;
             tolerance       1e-12;
             relTol          0;
             nLimiterIter    3;          // MULES

@@ -48,7 +48,7 @@ void Foam::functionObjects::granularDischarge::writeFileHeader(Ostream& os)
     {
         os << tab << "cum." << s;
     }
-    os << tab << "balanceError" << endl;
+    os << tab << "outOther" << tab << "balanceError" << endl;
 }
 
 
@@ -64,6 +64,7 @@ Foam::functionObjects::granularDischarge::granularDischarge
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
     initialMass_(0),
+    other_(0),
     lastTimeIndex_(-1)
 {
     read(dict);
@@ -109,6 +110,9 @@ bool Foam::functionObjects::granularDischarge::read(const dictionary& dict)
             );
         }
     }
+
+    other_ = 0;
+    getProperty("outOther", other_);
 
     if (!getProperty("initialMass", initialMass_))
     {
@@ -177,10 +181,22 @@ bool Foam::functionObjects::granularDischarge::execute()
             );
         }
 
+        forAll(mesh_.boundary(), patchi)
+        {
+            if (!patchIDs_.found(patchi) && !mesh_.boundary()[patchi].coupled())
+            {
+                other_ +=
+                    mix.rhoSpecies(i).value()*deltaT
+                   *gSum(alphaPhi.boundaryField()[patchi]);
+            }
+        }
+
         instTotal += inst[i];
         masses[i] = mix.mass(i);
         inventory += masses[i];
     }
+
+    setProperty("outOther", other_);
 
     if (Pstream::master() && writeToFile())
     {
@@ -215,8 +231,9 @@ bool Foam::functionObjects::granularDischarge::execute()
             os << tab << (mag(discharged) > VSMALL ? cumi/discharged : 0);
         }
 
-        os << tab
-            << (inventory + discharged - initialMass_)/max(initialMass_, VSMALL)
+        os  << tab << other_ << tab
+            << (inventory + discharged + other_ - initialMass_)
+              /max(initialMass_, VSMALL)
             << endl;
     }
 

@@ -17,7 +17,9 @@ Description
     - inst.<species>: mass fraction of each species in this step's outflow
       (through all listed patches; 0 when nothing leaves)
     - cum.<species>: mass fraction of each species in the cumulative outflow
-    - balanceError: (inventory + discharged - initial)/initial
+    - outOther: cumulative solids mass through all other boundary patches
+      [kg] (zero when every open patch is listed)
+    - balanceError: (inventory + discharged + outOther - initial)/initial
 
     Outflow is computed from the species fluxes the solver applied in the
     step (alphaPhi.<species>), so the balance closes to round-off.  The
@@ -83,6 +85,9 @@ class granularDischarge
 
         //- Cumulative outflow per species and patch [kg]
         List<scalarList> cumulative_;
+
+        //- Cumulative solids outflow through the other patches [kg]
+        scalar other_;
 
         //- Time index last accounted
         label lastTimeIndex_;

@@ -4,7 +4,7 @@
 
 #include "percolation.H"
 #include "granularMixture.H"
-#include "uniformDimensionedFields.H"
+#include "gravityMeshObject.H"
 #include "fvc.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -88,8 +88,7 @@ Foam::segregationFluxes::percolation::phiDrift(const label i) const
         return zeroFlux("phiPercolation." + mixture_.names()[i]);
     }
 
-    const uniformDimensionedVectorField& g =
-        mesh.lookupObject<uniformDimensionedVectorField>("g");
+    const meshObjects::gravity& g = meshObjects::gravity::New(mesh.time());
 
     const dimensionedScalar Kr
     (

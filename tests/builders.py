@@ -1,0 +1,203 @@
+"""Small cases for the solver-level tests, built from Python."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from gsf.foamcase import Case, block_mesh_box
+from gsf import templates as T
+from gsf import hopper as H
+
+BINARY = {"fines": (5e-4, 2100.0), "coarse": (1e-3, 2100.0)}
+
+EMPTY_SIDES = "    frontAndBack { type empty; }"
+
+
+def setup_system(
+    case: Case,
+    end_time: float,
+    delta_t: float,
+    frozen: bool,
+    functions: str = "",
+    adjust: bool = False,
+    max_co: float = 0.5,
+    f_scheme: str = "Gauss vanLeer",
+    write_interval: float | None = None,
+    **solution,
+) -> None:
+    case.write(
+        "system/controlDict",
+        T.control_dict(end_time, delta_t, functions=functions, adjust=adjust,
+                       max_co=max_co, max_species_co=max_co,
+                       write_interval=write_interval),
+    )
+    case.write("system/fvSchemes", T.fv_schemes(f_scheme))
+    case.write("system/fvSolution", T.fv_solution(frozen=frozen, **solution))
+
+
+def write_granular(
+    case: Case,
+    segregation: str = "model none;",
+    f_max: float = 0.6,
+    mu: float = 1.0,
+    species: Mapping[str, tuple[float, float]] = BINARY,
+    g: Sequence[float] = (0.0, 0.0, -9.81),
+    extra: str = "",
+) -> None:
+    case.write("constant/g", T.gravity(g), cls="uniformDimensionedVectorField")
+    case.write(
+        "constant/granularProperties",
+        T.granular_properties(species, f_max=f_max, mu_gran=mu,
+                              segregation=segregation, extra=extra),
+    )
+
+
+def periodic_slice(root: Path, n: int = 100, steps: int = 200,
+                   f_scheme: str = "Gauss vanLeer") -> Case:
+    """1D periodic channel (x in [0,1]), uniform U = 1 m/s, Co = 0.5; a sharp
+    fines-rich slice in [0.3, 0.5]."""
+    case = Case(root)
+    dt = 0.5 / n
+    setup_system(case, steps * dt, dt, frozen=True, f_scheme=f_scheme)
+    write_granular(case, g=(0, 0, 0))
+    patches = """    left  { type cyclic; neighbourPatch right; faces (left); }
+    right { type cyclic; neighbourPatch left;  faces (right); }
+    frontAndBack { type empty; faces (front back bottom top); }"""
+    block_mesh_box(case, (1.0, 0.01, 0.01), (n, 1, 1), patches)
+    x = case.cell_centres()[:, 0]
+    slice_ = (x > 0.3) & (x < 0.5)
+    bc = "    left { type cyclic; }\n    right { type cyclic; }\n" + EMPTY_SIDES
+    case.write_scalar_field("f.fines", np.where(slice_, 0.40, 0.05), bc)
+    case.write_scalar_field("f.coarse", np.where(slice_, 0.02, 0.40), bc)
+    case.write_vector_field("U", (1.0, 0.0, 0.0), bc)
+    case.write_scalar_field("p_rgh", 0.0, bc, dims="[1 -1 -2 0 0 0 0]")
+    return case
+
+
+def closed_column(
+    root: Path,
+    n: int,
+    height: float,
+    fines: float | np.ndarray,
+    coarse: float | np.ndarray,
+    segregation: str,
+    f_max: float,
+    end_time: float,
+    delta_t: float,
+) -> Case:
+    """A closed vertical 1D column (z in [0, height]), bulk at rest."""
+    case = Case(root)
+    setup_system(case, end_time, delta_t, frozen=True)
+    write_granular(case, segregation=segregation, f_max=f_max)
+    patches = """    walls { type wall; faces (bottom top); }
+    frontAndBack { type empty; faces (left right front back); }"""
+    block_mesh_box(case, (0.01, 0.01, height), (1, 1, n), patches)
+    bc = "    walls { type zeroGradient; }\n" + EMPTY_SIDES
+    case.write_scalar_field("f.fines", fines, bc)
+    case.write_scalar_field("f.coarse", coarse, bc)
+    case.write_vector_field("U", (0.0, 0.0, 0.0),
+                            "    walls { type noSlip; }\n" + EMPTY_SIDES)
+    case.write_scalar_field(
+        "p_rgh", 0.0,
+        "    walls { type fixedFluxPressure; value uniform 0; }\n" + EMPTY_SIDES,
+        dims="[1 -1 -2 0 0 0 0]",
+    )
+    return case
+
+
+def hopper_wedge(
+    root: Path,
+    end_time: float,
+    cell_size: float = 0.008,
+    fines: float = 0.6 * 0.452,
+    coarse: float = 0.4 * 0.452,
+    segregation: str = "model none;",
+    mu: float = 1.0,
+    wall: str = "type noSlip;",
+    cylinder_height: float = 0.063,
+    headspace: float = 0.016,
+) -> Case:
+    """The paper's short hopper as a 5 degree wedge, filled to the top of its
+    cylinder, with an air headspace above (the mesh's cylinder is taller by
+    headspace)."""
+    case = Case(root)
+    setup_system(case, end_time, 1e-4, frozen=False, adjust=True, max_co=0.5,
+                 functions=T.discharge_function(["orifice"]),
+                 write_interval=end_time, n_correctors=3, non_orth=0)
+    write_granular(case, segregation=segregation, mu=mu)
+    h = H.Hopper(cylinder_height=cylinder_height + headspace)
+    fill = h.cone_height + cylinder_height
+    nr, nzc, nzy = H.cells_for(h, cell_size)
+    (case.root / "system" / "blockMeshDict").write_text(
+        H.block_mesh_dict(h, nr, nzc, nzy))
+    case.run("blockMesh")
+    z = case.cell_centres()[:, 2]
+    sides = ("    front { type wedge; }\n    back { type wedge; }\n"
+             "    defaultFaces { type empty; }")
+    open_f = "{ type inletOutlet; inletValue uniform 0; value uniform 0; }"
+    for name, val in (("f.fines", fines), ("f.coarse", coarse)):
+        case.write_scalar_field(
+            name, np.where(z < fill, val, 0.0),
+            f"    orifice {open_f}\n    top {open_f}\n"
+            f"    walls {{ type zeroGradient; }}\n{sides}",
+        )
+    open_u = "{ type pressureInletOutletVelocity; value uniform (0 0 0); }"
+    case.write_vector_field(
+        "U", (0.0, 0.0, 0.0),
+        f"    orifice {open_u}\n    top {open_u}\n    walls {{ {wall} }}\n{sides}",
+    )
+    open_p = "{ type prghPressure; p uniform 0; value uniform 0; }"
+    case.write_scalar_field(
+        "p_rgh", 0.0,
+        f"    orifice {open_p}\n    top {open_p}\n"
+        f"    walls {{ type fixedFluxPressure; value uniform 0; }}\n{sides}",
+        dims="[1 -1 -2 0 0 0 0]",
+    )
+    return case
+
+
+def lid_driven_box(
+    root: Path,
+    segregation: str,
+    n: int = 20,
+    steps: int = 1000,
+    delta_t: float = 1e-3,
+    lid_speed: float = 0.05,
+    f_max: float = 0.55,
+) -> Case:
+    """Closed 2D box (5 cm) full of a binary mixture, sheared by a moving
+    lid, with gravity: a flowing bulk with every mechanism active."""
+    case = Case(root)
+    setup_system(case, steps * delta_t, delta_t, frozen=False,
+                 write_interval=steps * delta_t, n_correctors=2)
+    write_granular(case, segregation=segregation, f_max=f_max)
+    patches = """    lid { type wall; faces (top); }
+    walls { type wall; faces (left right bottom); }
+    frontAndBack { type empty; faces (front back); }"""
+    block_mesh_box(case, (0.05, 0.005, 0.05), (n, 1, n), patches)
+    z = case.cell_centres()[:, 2]
+    upper = z > 0.025
+    bc = "    lid { type zeroGradient; }\n    walls { type zeroGradient; }\n" + EMPTY_SIDES
+    case.write_scalar_field("f.fines", np.where(upper, 0.35, 0.15), bc)
+    case.write_scalar_field("f.coarse", np.where(upper, 0.15, 0.35), bc)
+    case.write_vector_field(
+        "U", (0.0, 0.0, 0.0),
+        f"    lid {{ type fixedValue; value uniform ({lid_speed} 0 0); }}\n"
+        "    walls { type noSlip; }\n" + EMPTY_SIDES,
+    )
+    case.write_scalar_field(
+        "p_rgh", 0.0,
+        "    lid { type fixedFluxPressure; value uniform 0; }\n"
+        "    walls { type fixedFluxPressure; value uniform 0; }\n" + EMPTY_SIDES,
+        dims="[1 -1 -2 0 0 0 0]",
+    )
+    return case
+
+
+ALL_MECHANISMS = """model composite;
+compositeCoeffs { mechanisms (diffusion shearInduced percolation); }
+diffusionCoeffs { D { fines 1e-6; coarse 4e-6; } }
+shearInducedCoeffs { eta { fines 1e-6; coarse 1e-5; } U0 1e-3; }
+percolationCoeffs { coarse coarse; K { fines 2e-3; coarse 0; } }"""

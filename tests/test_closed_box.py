@@ -1,0 +1,42 @@
+"""Solver check 3: a closed box with every mechanism on (diffusion,
+shear-induced segregation, percolation) and a flowing bulk (lid-driven, with
+gravity).  Over 1000 steps each species' mass is conserved to 1e-9 relative,
+f_i >= 0 holds to round-off and f <= fMax to the continuity error of the
+pressure solution (1e-11 measured with p_rgh tolerance 1e-10: the explicit
+advection of a packed cell by a flux with div(phi) != 0 overshoots by
+fMax dt div(phi)), and the mixture has segregated
+(percolation fills the bottom up to fMax, so the packing limiter is active).
+"""
+import numpy as np
+
+from builders import ALL_MECHANISMS, lid_driven_box
+
+F_MAX = 0.55
+
+
+def test_closed_box_all_mechanisms(case_dir):
+    case = lid_driven_box(case_dir, ALL_MECHANISMS, f_max=F_MAX)
+    V = case.cell_volumes()
+    f0 = {s: case.read_field(f"f.{s}", "0") for s in ("fines", "coarse")}
+    proc = case.run("granularSegregationFoam")
+    t_end = case.times()[-1]
+    assert abs(float(t_end) - 1.0) < 1e-9
+    total = 0
+    for s, a0 in f0.items():
+        a = case.read_field(f"f.{s}", t_end)
+        m0, m = np.sum(a0 * V), np.sum(a * V)
+        print(f"{s}: relative mass change {abs(m - m0) / m0:.2e}, "
+              f"min {a.min():.3e}")
+        assert abs(m - m0) / m0 < 1e-9
+        assert a.min() >= -1e-12
+        total = total + a
+    print(f"max f {total.max():.15f} (fMax {F_MAX})")
+    assert total.max() <= F_MAX + 1e-9
+    # something happened: fines moved down and the bottom packed
+    fines = case.read_field("f.fines", t_end)
+    z = case.cell_centres()[:, 2]
+    assert np.sum((fines - f0["fines"])[z < 0.025] * V[z < 0.025]) > 0.01 * np.sum(f0["fines"] * V)
+    assert total.max() > F_MAX - 1e-3
+    assert "Packing limiter active" in proc.stdout
+    U = case.read_field("U", t_end)
+    assert np.all(np.isfinite(U)) and np.linalg.norm(U, axis=1).max() < 0.1
