@@ -125,7 +125,8 @@ def hopper_wedge(
     case = Case(root)
     setup_system(case, end_time, 1e-4, frozen=False, adjust=True, max_co=0.5,
                  functions=T.discharge_function(["orifice"]),
-                 write_interval=end_time, n_correctors=3, non_orth=0)
+                 write_interval=end_time, n_correctors=3, non_orth=0,
+                 c_alpha=1.0)
     write_granular(case, segregation=segregation, mu=mu)
     h = H.Hopper(cylinder_height=cylinder_height + headspace)
     fill = h.cone_height + cylinder_height

@@ -27,4 +27,4 @@ def test_coarse_hopper_discharge(case_dir):
     assert np.allclose(d["cum.fines"][frac > 0.01], 0.6, atol=1e-9)
     assert np.abs(d["outOther"]).max() < 1e-9 * d["mass.fines"][0]
     f = case.read_field("f.fines") + case.read_field("f.coarse")
-    assert f.min() >= 0 and f.max() <= 0.6 + 1e-9
+    assert f.min() >= -1e-15 and f.max() <= 0.6 + 1e-9

@@ -89,6 +89,7 @@ def fv_solution(
     non_orth: int = 0,
     c_alpha: float = 0.0,
     momentum_predictor: bool = False,
+    f_compression: float = 0.45,
 ) -> str:
     return f"""solvers
 {{
@@ -100,6 +101,7 @@ def fv_solution(
         relTol          0;
         nLimiterIter    5;
         cAlpha          {c_alpha:.6g};
+        fCompression    {f_compression:.6g};
         nDriftLimiterIter 30;
     }}
     p_rgh

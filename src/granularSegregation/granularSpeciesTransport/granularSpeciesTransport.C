@@ -89,6 +89,7 @@ Foam::granularSpeciesTransport::granularSpeciesTransport
         fvc::interpolate(mixture.rho())*phi
     ),
     sumPhiMax_(mesh_.nCells(), Zero),
+    nAdvectLimited_(0),
     nDriftLimited_(0)
 {
     forAll(alphaPhis_, i)
@@ -213,17 +214,43 @@ void Foam::granularSpeciesTransport::advect()
 
     MULES::limitSum(corrs);
 
+    // Upwind (bounded) update from the old time, then the limited
+    // high-resolution corrections.  MULES bounds the corrections only
+    // approximately (its limiter is iterated a fixed number of times and
+    // limitSum rescales it afterwards); limitDrift then guarantees f_i >= 0
+    // and f <= fMax exactly, reducing a correction only where needed.
     const upwind<scalar> upwindPhi(mesh_, phi_);
+    const scalar deltaT = 1.0/rDeltaT;
 
     forAll(fs, i)
     {
+        volScalarField& fi = fs[i];
         surfaceScalarField& alphaPhi = alphaPhis_[i];
-        alphaPhi = corrs[i] + upwindPhi.flux(fs[i]);
+        alphaPhi = upwindPhi.flux(fi);
 
-        MULES::explicitSolve
-        (
-            geometricOneField(), fs[i], alphaPhi, zeroField(), zeroField()
-        );
+        fi.primitiveFieldRef() =
+            fi.oldTime().primitiveField()
+          - deltaT*fvc::surfaceIntegrate(alphaPhi)().primitiveField();
+        fi.correctBoundaryConditions();
+    }
+    mixture_.correctDensity();
+
+    corrs.setSize(N);
+    nAdvectLimited_ = limitDrift
+    (
+        mixture_,
+        corrs,
+        deltaT,
+        controls.getOrDefault<label>("nDriftLimiterIter", 20)
+    );
+
+    forAll(fs, i)
+    {
+        volScalarField& fi = fs[i];
+        fi.primitiveFieldRef() -=
+            deltaT*fvc::surfaceIntegrate(corrs[i])().primitiveField();
+        fi.correctBoundaryConditions();
+        alphaPhis_[i] += corrs[i];
     }
 
     mixture_.correctDensity();

@@ -17,8 +17,11 @@ Description
        interface-compression flux on the free surface) is limited with
        MULES against its upwind flux (bounds 0 <= f_i <= fMax, air between
        1 - fMax and 1), MULES::limitSum makes the corrections of all phases
-       add up to zero so that the phase fluxes sum to phi, and each species
-       is updated explicitly (MULES::explicitSolve).
+       add up to zero so that the phase fluxes sum to phi.  Each species is
+       updated with its upwind flux, then with its limited correction; a
+       last pass of limitDrift (below) on the corrections makes 0 <= f_i and
+       f <= fMax exact, since MULES's iterated limiter is only approximately
+       bounded (overshoots of 1e-7 were measured without it).
 
     2. Drift and diffusion: the advective drift flux phiDrift_i f_i,upwind of
        the segregationFlux model (shear-induced, percolation) and the
@@ -106,7 +109,8 @@ class granularSpeciesTransport
         //- Per cell: max over species of sum_faces |phi + phiDrift_i|
         scalarField sumPhiMax_;
 
-        //- Statistics of the last step
+        //- Statistics of the last step: cells where the packing limit acted
+        label nAdvectLimited_;
         label nDriftLimited_;
 
 

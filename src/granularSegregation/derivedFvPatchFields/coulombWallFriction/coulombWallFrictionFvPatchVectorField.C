@@ -20,7 +20,9 @@ coulombWallFrictionFvPatchVectorField
     pRef_(0),
     pName_("p"),
     muName_("mu")
-{}
+{
+    refValue() = Zero;
+}
 
 
 Foam::coulombWallFrictionFvPatchVectorField::
@@ -44,6 +46,12 @@ coulombWallFrictionFvPatchVectorField
             << iF.name() << " must be >= 0, found " << muW_ << nl
             << exit(FatalIOError);
     }
+
+    // Wall velocity (a moving wall): zero by default
+    refValue() =
+        dict.found("refValue")
+      ? vectorField("refValue", dict, p.size())
+      : vectorField(p.size(), Zero);
 
     valueFraction() =
         dict.found("valueFraction")
