@@ -96,12 +96,18 @@ class Case:
         log: str | None = None,
         check: bool = True,
         timeout: float = 1200,
+        mpi: bool = False,
     ) -> subprocess.CompletedProcess:
-        """Run an application in the case with the project's environment."""
+        """Run an application in the case with the project's environment
+        (mpi: the command is an mpirun line; root is allowed to run it)."""
         name = log or f"log.{Path(cmd[0]).name}"
+        env = dict(foam_env())
+        if mpi:
+            env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                       OMPI_MCA_rmaps_base_oversubscribe="1")
         proc = subprocess.run(
             list(cmd) + ["-case", str(self.root)],
-            env=foam_env(),
+            env=env,
             capture_output=True,
             text=True,
             timeout=timeout,
