@@ -21,12 +21,32 @@ namespace functionObjects
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
+Foam::word Foam::functionObjects::granularDischarge::key
+(
+    const word& s,
+    const word& p,
+    const label k
+)
+{
+    word w("out." + s + "." + p);
+    if (k >= 0)
+    {
+        w += ".r" + Foam::name(k);
+    }
+    return w;
+}
+
+
 void Foam::functionObjects::granularDischarge::writeFileHeader(Ostream& os)
 {
     const granularMixture& mix =
         mesh_.lookupObject<granularMixture>("granularProperties");
 
     writeHeader(os, "Granular discharge: masses [kg] and outflow fractions");
+    if (radii_.size())
+    {
+        writeHeaderValue(os, "region outer radii [m]", radii_);
+    }
     writeCommented(os, "time");
     for (const word& s : mix.names())
     {
@@ -36,7 +56,17 @@ void Foam::functionObjects::granularDischarge::writeFileHeader(Ostream& os)
     {
         for (const word& p : patchNames_)
         {
-            os << tab << "out." << s << "." << p;
+            os << tab << key(s, p);
+        }
+    }
+    for (const word& s : mix.names())
+    {
+        for (const word& p : patchNames_)
+        {
+            forAll(radii_, k)
+            {
+                os << tab << key(s, p, k);
+            }
         }
     }
     os << tab << "dischargedFraction";
@@ -52,6 +82,32 @@ void Foam::functionObjects::granularDischarge::writeFileHeader(Ostream& os)
 }
 
 
+void Foam::functionObjects::granularDischarge::setRegions()
+{
+    faceRegion_.setSize(patchIDs_.size());
+
+    forAll(patchIDs_, j)
+    {
+        const vectorField& Cf = mesh_.Cf().boundaryField()[patchIDs_[j]];
+        labelList& reg = faceRegion_[j];
+        reg.setSize(Cf.size(), 0);
+
+        forAll(Cf, facei)
+        {
+            const vector d(Cf[facei] - origin_);
+            const scalar r = mag(d - (d & axis_)*axis_);
+
+            label k = 0;
+            while (k < radii_.size() - 1 && r > radii_[k])
+            {
+                ++k;
+            }
+            reg[facei] = k;
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::granularDischarge::granularDischarge
@@ -63,9 +119,16 @@ Foam::functionObjects::granularDischarge::granularDischarge
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
+    axis_(0, 0, 1),
+    origin_(Zero),
     initialMass_(0),
     other_(0),
-    lastTimeIndex_(-1)
+    lastTimeIndex_(-1),
+    progressInterval_(5),
+    clock_(),
+    lastProgress_(0),
+    startTime_(runTime.value()),
+    headerWritten_(false)
 {
     read(dict);
 }
@@ -94,20 +157,50 @@ bool Foam::functionObjects::granularDischarge::read(const dictionary& dict)
         }
     }
 
+    radii_ = dict.getOrDefault<scalarList>("radii", scalarList());
+    forAll(radii_, k)
+    {
+        if (radii_[k] <= 0 || (k > 0 && radii_[k] <= radii_[k-1]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword 'radii' in " << dict.name()
+                << " must be positive and increasing, found " << radii_
+                << nl << exit(FatalIOError);
+        }
+    }
+    axis_ = dict.getOrDefault<vector>("axis", vector(0, 0, 1));
+    if (mag(axis_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'axis' in " << dict.name() << " is a zero vector"
+            << nl << exit(FatalIOError);
+    }
+    axis_ /= mag(axis_);
+    origin_ = dict.getOrDefault<point>("origin", point::zero);
+    progressInterval_ = dict.getOrDefault<scalar>("progressInterval", 5);
+    setRegions();
+
     const granularMixture& mix =
         mesh_.lookupObject<granularMixture>("granularProperties");
+    const label N = mix.nSpecies();
 
-    cumulative_.setSize(mix.nSpecies());
+    cumulative_.setSize(N);
+    regional_.setSize(N);
     forAll(cumulative_, i)
     {
+        const word& s = mix.names()[i];
         cumulative_[i].setSize(patchNames_.size(), Zero);
+        regional_[i].setSize(patchNames_.size());
+
         forAll(patchNames_, j)
         {
-            getProperty
-            (
-                "out." + mix.names()[i] + "." + patchNames_[j],
-                cumulative_[i][j]
-            );
+            getProperty(key(s, patchNames_[j]), cumulative_[i][j]);
+
+            regional_[i][j].setSize(radii_.size(), Zero);
+            forAll(radii_, k)
+            {
+                getProperty(key(s, patchNames_[j], k), regional_[i][j][k]);
+            }
         }
     }
 
@@ -117,7 +210,7 @@ bool Foam::functionObjects::granularDischarge::read(const dictionary& dict)
     if (!getProperty("initialMass", initialMass_))
     {
         initialMass_ = 0;
-        forAll(cumulative_, i)
+        for (label i = 0; i < N; ++i)
         {
             initialMass_ += mix.mass(i);
         }
@@ -126,9 +219,10 @@ bool Foam::functionObjects::granularDischarge::read(const dictionary& dict)
 
     lastTimeIndex_ = mesh_.time().timeIndex();
 
-    if (writeToFile())
+    if (writeToFile() && !headerWritten_)
     {
         writeFileHeader(file());
+        headerWritten_ = true;
     }
 
     return true;
@@ -151,43 +245,59 @@ bool Foam::functionObjects::granularDischarge::execute()
     const scalar deltaT = time.deltaTValue();
 
     scalarList inst(N, Zero);
+    scalarList masses(N, Zero);
     scalar instTotal = 0;
     scalar inventory = 0;
     scalar discharged = 0;
-    scalarList masses(N, Zero);
 
     forAll(cumulative_, i)
     {
+        const word& s = mix.names()[i];
+        const scalar rhoDt = mix.rhoSpecies(i).value()*deltaT;
         const surfaceScalarField& alphaPhi =
-            mesh_.lookupObject<surfaceScalarField>
-            (
-                "alphaPhi." + mix.names()[i]
-            );
+            mesh_.lookupObject<surfaceScalarField>("alphaPhi." + s);
 
         forAll(patchIDs_, j)
         {
-            const scalar dm =
-                mix.rhoSpecies(i).value()*deltaT
-               *gSum(alphaPhi.boundaryField()[patchIDs_[j]]);
+            const scalarField& pf = alphaPhi.boundaryField()[patchIDs_[j]];
 
+            const scalar dm = rhoDt*gSum(pf);
             cumulative_[i][j] += dm;
             inst[i] += dm;
             discharged += cumulative_[i][j];
+            setProperty(key(s, patchNames_[j]), cumulative_[i][j]);
 
-            setProperty
-            (
-                "out." + mix.names()[i] + "." + patchNames_[j],
-                cumulative_[i][j]
-            );
+            if (radii_.size())
+            {
+                scalarList dmr(radii_.size(), Zero);
+                forAll(pf, facei)
+                {
+                    dmr[faceRegion_[j][facei]] += rhoDt*pf[facei];
+                }
+                Pstream::listCombineGather(dmr, plusEqOp<scalar>());
+                Pstream::listCombineScatter(dmr);
+
+                forAll(dmr, k)
+                {
+                    regional_[i][j][k] += dmr[k];
+                    setProperty
+                    (
+                        key(s, patchNames_[j], k),
+                        regional_[i][j][k]
+                    );
+                }
+            }
         }
 
         forAll(mesh_.boundary(), patchi)
         {
-            if (!patchIDs_.found(patchi) && !mesh_.boundary()[patchi].coupled())
+            if
+            (
+                !patchIDs_.found(patchi)
+             && !mesh_.boundary()[patchi].coupled()
+            )
             {
-                other_ +=
-                    mix.rhoSpecies(i).value()*deltaT
-                   *gSum(alphaPhi.boundaryField()[patchi]);
+                other_ += rhoDt*gSum(alphaPhi.boundaryField()[patchi]);
             }
         }
 
@@ -197,6 +307,8 @@ bool Foam::functionObjects::granularDischarge::execute()
     }
 
     setProperty("outOther", other_);
+
+    const scalar fraction = discharged/max(initialMass_, VSMALL);
 
     if (Pstream::master() && writeToFile())
     {
@@ -214,8 +326,18 @@ bool Foam::functionObjects::granularDischarge::execute()
                 os << tab << cumulative_[i][j];
             }
         }
+        forAll(regional_, i)
+        {
+            forAll(patchIDs_, j)
+            {
+                forAll(radii_, k)
+                {
+                    os << tab << regional_[i][j][k];
+                }
+            }
+        }
 
-        os << tab << discharged/max(initialMass_, VSMALL);
+        os << tab << fraction;
 
         for (label i = 0; i < N; ++i)
         {
@@ -223,11 +345,7 @@ bool Foam::functionObjects::granularDischarge::execute()
         }
         for (label i = 0; i < N; ++i)
         {
-            scalar cumi = 0;
-            forAll(patchIDs_, j)
-            {
-                cumi += cumulative_[i][j];
-            }
+            const scalar cumi = sum(cumulative_[i]);
             os << tab << (mag(discharged) > VSMALL ? cumi/discharged : 0);
         }
 
@@ -235,6 +353,22 @@ bool Foam::functionObjects::granularDischarge::execute()
             << (inventory + discharged + other_ - initialMass_)
               /max(initialMass_, VSMALL)
             << endl;
+    }
+
+    // Progress line every progressInterval seconds of wall time
+    const scalar wall = clock_.elapsedTime();
+    const bool last = time.value() >= time.endTime().value() - 0.5*deltaT;
+    if (wall - lastProgress_ >= progressInterval_ || last)
+    {
+        lastProgress_ = wall;
+        const scalar done = time.value() - startTime_;
+        const scalar todo = time.endTime().value() - time.value();
+        const scalar left = done > 0 ? wall*todo/done : 0;
+
+        Info<< "Progress: t = " << time.timeName() << " s of "
+            << time.endTime().value() << " s, discharged "
+            << 100*fraction << " %, wall " << label(wall) << " s, left ~"
+            << label(left + 0.5) << " s" << endl;
     }
 
     return true;

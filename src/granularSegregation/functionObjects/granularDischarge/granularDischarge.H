@@ -5,13 +5,17 @@ Class
     Foam::functionObjects::granularDischarge
 
 Description
-    \brief Mass bookkeeping of a granular discharge, one row per time step.
+    \brief Mass bookkeeping of a granular discharge, one row per time step,
+    and a progress line every few seconds of wall time.
 
     Columns of postProcessing/<name>/<startTime>/granularDischarge.dat:
     - time
     - mass.<species>: mass of each species in the domain [kg]
     - out.<species>.<patch>: cumulative mass of each species through each
       listed patch [kg], outflow positive
+    - out.<species>.<patch>.r<k>: the same per radial region of the patch
+      (only with radii): region k holds the faces whose centres lie at a
+      distance from the axis between radii[k-1] and radii[k]
     - dischargedFraction: cumulative solids through the patches over the
       initial solids inventory
     - inst.<species>: mass fraction of each species in this step's outflow
@@ -27,6 +31,10 @@ Description
     object's state (uniform/functionObjects/functionObjectProperties), so a
     restart continues the columns.
 
+    Progress: every progressInterval seconds of wall time a line
+    "Progress: t = ... of ..., discharged ..., wall ... s, left ~... s"; the
+    estimate of the wall time left extrapolates the rate of simulated time.
+
 Usage
     \verbatim
     functions
@@ -36,14 +44,22 @@ Usage
             type        granularDischarge;
             libs        ("libgranularSegregation.so");
             patches     (orifice);
+            radii       (0.0042 0.0083 0.0125);  // optional [m]
+            axis        (0 0 1);                 // optional
+            origin      (0 0 0);                 // optional
+            progressInterval 5;                  // optional [s of wall time]
         }
     }
     \endverbatim
 
     \table
-        Property | Description                       | Required | Default
-        type     | granularDischarge                 | yes |
-        patches  | outflow patches to account        | yes |
+        Property | Description                          | Required | Default
+        type     | granularDischarge                    | yes |
+        patches  | outflow patches to account           | yes |
+        radii    | outer radii of the radial regions [m] | no | none
+        axis     | axis direction of the radial regions | no  | (0 0 1)
+        origin   | a point on the axis                  | no  | (0 0 0)
+        progressInterval | wall seconds between progress lines | no | 5
     \endtable
 
 SourceFiles
@@ -57,6 +73,8 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "scalarList.H"
+#include "clockTime.H"
+#include "point.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,11 +98,24 @@ class granularDischarge
         labelList patchIDs_;
         wordList patchNames_;
 
+        //- Outer radii of the radial regions (empty: no regions)
+        scalarList radii_;
+
+        //- Axis and origin of the radial regions
+        vector axis_;
+        point origin_;
+
+        //- Region index of each face of each listed patch
+        List<labelList> faceRegion_;
+
         //- Initial solids inventory [kg]
         scalar initialMass_;
 
         //- Cumulative outflow per species and patch [kg]
         List<scalarList> cumulative_;
+
+        //- Cumulative outflow per species, patch and region [kg]
+        List<List<scalarList>> regional_;
 
         //- Cumulative solids outflow through the other patches [kg]
         scalar other_;
@@ -92,10 +123,25 @@ class granularDischarge
         //- Time index last accounted
         label lastTimeIndex_;
 
+        //- Progress reporting
+        scalar progressInterval_;
+        clockTime clock_;
+        scalar lastProgress_;
+        scalar startTime_;
+
+        //- Header written
+        bool headerWritten_;
+
 
     // Private Member Functions
 
         void writeFileHeader(Ostream& os);
+
+        //- Region index of every face of every listed patch
+        void setRegions();
+
+        //- Property name of a cumulative total
+        static word key(const word& s, const word& p, const label k = -1);
 
 
 public:
