@@ -149,7 +149,7 @@ def hopper_wedge(
         "U", (0.0, 0.0, 0.0),
         f"    orifice {open_u}\n    top {open_u}\n    walls {{ {wall} }}\n{sides}",
     )
-    open_p = "{ type prghPressure; p uniform 0; value uniform 0; }"
+    open_p = "{ type totalPressure; p0 uniform 0; value uniform 0; }"
     case.write_scalar_field(
         "p_rgh", 0.0,
         f"    orifice {open_p}\n    top {open_p}\n"
