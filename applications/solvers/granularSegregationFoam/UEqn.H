@@ -28,7 +28,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        recon.reconstruct
         (
             (
               - ghf*fvc::snGrad(rho)

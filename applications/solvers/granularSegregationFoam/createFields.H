@@ -91,3 +91,6 @@ if (p_rgh.needReference())
 mesh.setFluxRequired(p_rgh.name());
 
 #include "createFvOptions.H"
+
+// fvc::reconstruct with the geometric tensor cached (see cachedReconstruct.H)
+const cachedReconstruct& recon = cachedReconstruct::New(mesh);

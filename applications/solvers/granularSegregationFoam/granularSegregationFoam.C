@@ -33,6 +33,7 @@ Description
 #include "fvOptions.H"
 #include "granularMixture.H"
 #include "granularSpeciesTransport.H"
+#include "cachedReconstruct.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

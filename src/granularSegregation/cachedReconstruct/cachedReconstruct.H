@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+  granularSegregationFoam: continuum size segregation of granular mixtures
+-------------------------------------------------------------------------------
+Class
+    Foam::cachedReconstruct
+
+Description
+    \brief fvc::reconstruct of a face flux field with the geometric tensor
+    inv(sum_f Sf Sf/|Sf|) computed once per mesh (and on mesh motion).
+
+    Same arithmetic as v1912's fvc::reconstruct
+    (inv(surfaceSum(SfHat*Sf)) & surfaceSum(SfHat*ssf), extrapolated
+    boundary values), without recomputing and inverting the tensor field on
+    every call: the solver reconstructs the pressure-gradient flux several
+    times per step, and that was measured to be half of the run time of a
+    hopper discharge.  Compiled with the project's flags, so it is also free
+    of the GCC 12 __restrict__ defect.
+
+SourceFiles
+    cachedReconstruct.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cachedReconstruct_H
+#define cachedReconstruct_H
+
+#include "MeshObject.H"
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class cachedReconstruct Declaration
+\*---------------------------------------------------------------------------*/
+
+class cachedReconstruct
+:
+    public MeshObject<fvMesh, MoveableMeshObject, cachedReconstruct>
+{
+    // Private Data
+
+        //- Unit face normals
+        autoPtr<surfaceVectorField> SfHat_;
+
+        //- inv(sum_f SfHat Sf) per cell
+        autoPtr<volTensorField> invT_;
+
+
+    // Private Member Functions
+
+        void calc();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cachedReconstruct");
+
+
+    // Constructors
+
+        explicit cachedReconstruct(const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~cachedReconstruct() = default;
+
+
+    // Member Functions
+
+        //- Cell vector field reconstructed from a face flux field
+        tmp<volVectorField> reconstruct(const surfaceScalarField& ssf) const;
+
+        tmp<volVectorField> reconstruct
+        (
+            const tmp<surfaceScalarField>& tssf
+        ) const;
+
+        //- Recompute on mesh motion
+        virtual bool movePoints();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
