@@ -6,7 +6,10 @@ z = coneHeight.  The slice spans +-sliceAngle/2 about the x-z plane; its two
 sides are OpenFOAM wedge patches (front, back).  Patches: orifice (bottom),
 walls (cone and cylinder), top (open top of the cylinder), front, back.
 
-Usage: /usr/bin/python3 -m gsf.hopper CASE [--cylinder-height 0.063 ...]
+With --gmsh the same hopper is written as a gmsh .geo (unstructured
+triangles rotated into one layer of prisms), see gmsh_geo().
+
+Usage: /usr/bin/python3 -m gsf.hopper CASE [--cylinder-height 0.063 ...] [--gmsh]
 """
 from __future__ import annotations
 
@@ -104,6 +107,45 @@ mergePatchPairs ();
 """
 
 
+def gmsh_geo(h: Hopper, cell_size: float, r_axis: float = 2e-4) -> str:
+    """gmsh .geo of the same hopper slice, unstructured: the r-z profile is
+    meshed with triangles and rotated by the slice angle in one layer of
+    prisms.  The profile stops r_axis short of the axis (a rotation of
+    points on the axis would give degenerate cells); that sliver is a patch
+    'axis' (slip for U).  Physical groups name the patches."""
+    r0 = 0.5 * h.orifice_diameter
+    R = 0.5 * h.cylinder_diameter
+    hc, H = h.cone_height, h.height
+    half = math.radians(0.5 * h.slice_angle)
+    return f"""// Hopper slice: cylinder D={h.cylinder_diameter} H={h.cylinder_height}, cone
+// half-angle {h.half_angle} deg, orifice {h.orifice_diameter}, slice {h.slice_angle} deg
+lc = {cell_size};
+Point(1) = {{{r_axis}, 0, 0, lc}};
+Point(2) = {{{r0}, 0, 0, lc}};
+Point(3) = {{{R}, 0, {hc}, lc}};
+Point(4) = {{{R}, 0, {H}, lc}};
+Point(5) = {{{r_axis}, 0, {H}, lc}};
+Line(1) = {{1, 2}};   // orifice
+Line(2) = {{2, 3}};   // cone wall
+Line(3) = {{3, 4}};   // cylinder wall
+Line(4) = {{4, 5}};   // top
+Line(5) = {{5, 1}};   // axis
+Curve Loop(1) = {{1, 2, 3, 4, 5}};
+Plane Surface(1) = {{1}};
+Rotate {{{{0, 0, 1}}, {{0, 0, 0}}, {-half:.15g}}} {{ Surface{{1}}; }}
+out[] = Extrude {{{{0, 0, 1}}, {{0, 0, 0}}, {2 * half:.15g}}} {{ Surface{{1}}; Layers{{1}}; Recombine; }};
+// out[0] back, out[1] volume, out[2..6] from lines 1..5
+Physical Surface("front") = {{1}};
+Physical Surface("back") = {{out[0]}};
+Physical Surface("orifice") = {{out[2]}};
+Physical Surface("walls") = {{out[3], out[4]}};
+Physical Surface("top") = {{out[5]}};
+Physical Surface("axis") = {{out[6]}};
+Physical Volume("hopper") = {{out[1]}};
+Mesh.MshFileVersion = 2.2;
+"""
+
+
 def cells_for(h: Hopper, dr: float) -> tuple[int, int, int]:
     """Radial and axial cell counts for a target cell size dr [m]."""
     nr = max(2, round(0.5 * h.cylinder_diameter / dr))
@@ -119,10 +161,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--half-angle", type=float, default=30.0, help="cone half-angle [deg]")
     ap.add_argument("--slice-angle", type=float, default=5.0, help="wedge angle [deg]")
     ap.add_argument("--cell-size", type=float, default=0.005, help="target cell size [m]")
+    ap.add_argument("--gmsh", action="store_true",
+                    help="write system/hopper.geo (unstructured) instead of blockMeshDict")
     args = ap.parse_args(argv)
 
     h = Hopper(args.cylinder_diameter, args.cylinder_height, args.orifice_diameter,
                args.half_angle, args.slice_angle)
+    if args.gmsh:
+        out = args.case / "system" / "hopper.geo"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(gmsh_geo(h, args.cell_size))
+        print(f"{out}: cone height {h.cone_height:.4f} m, cell size {args.cell_size}")
+        return 0
     nr, nzc, nzy = cells_for(h, args.cell_size)
     out = args.case / "system" / "blockMeshDict"
     out.parent.mkdir(parents=True, exist_ok=True)
