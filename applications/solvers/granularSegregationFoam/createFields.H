@@ -77,16 +77,7 @@ label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, p_rgh, pimple.dict(), pRefCell, pRefValue);
 
-if (p_rgh.needReference())
-{
-    p += dimensionedScalar
-    (
-        "p",
-        p.dimensions(),
-        pRefValue - getRefCellValue(p, pRefCell)
-    );
-    p_rgh = p - rho*gh;
-}
+#include "setPressureLevel.H"
 
 mesh.setFluxRequired(p_rgh.name());
 

@@ -49,14 +49,5 @@
 
     p == p_rgh + rho*gh;
 
-    if (p_rgh.needReference())
-    {
-        p += dimensionedScalar
-        (
-            "p",
-            p.dimensions(),
-            pRefValue - getRefCellValue(p, pRefCell)
-        );
-        p_rgh = p - rho*gh;
-    }
+    #include "setPressureLevel.H"
 }

@@ -1,0 +1,65 @@
+"""The paper's hopper scenes at coarse resolution (tutorials/*/Allrun -coarse).
+
+hopperConsistency (Fig. 2): the fines-rich slice leaves whole.  Bounds:
+- the slice's excess fines mass leaves the hopper to 1e-6 relative;
+- 10-90 % rise and fall of its outflow signal within 7 cell layers: measured
+  5.3 and 5.7 layers at coarse and 4.3 and 4.4 at default resolution
+  (vanLeer), so 7 is the coarse measurement plus 25 %;
+- its width at half height within 5 % of its initial width (0.0949 against
+  0.0944 measured): it is neither smeared nor lost.
+
+shortHopper6040 (Fig. 5): the outflow starts at the mixture's composition
+(first bin within 0.02 of 0.6) and is depleted of fines at the end of the
+discharge: at default resolution the last bin is 0.08 below the peak (0.52
+against 0.61 at coarse, 0.53 against 0.61 at default), so the test asks
+for at least 0.04 below the peak, half the measured drop.
+"""
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+from gsf.foamcase import foam_env, read_table
+from gsf.discharge import find_table, segregation_in_time
+from gsf.slice import measure
+
+TUTORIALS = Path(__file__).resolve().parents[1] / "tutorials"
+
+
+def run_tutorial(name: str, dst: Path, *args: str) -> Path:
+    case = dst / name
+    shutil.copytree(TUTORIALS / name, case,
+                    ignore=shutil.ignore_patterns("0", "[1-9]*", "processor*",
+                                                  "postProcessing", "log.*",
+                                                  "constant/polyMesh"))
+    proc = subprocess.run(["bash", "-c", f"./Allclean >/dev/null; ./Allrun {' '.join(args)}"],
+                          cwd=case, env=foam_env(), capture_output=True, text=True,
+                          timeout=900)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    return case
+
+
+def test_consistency_slice_leaves_whole(case_dir):
+    case = run_tutorial("hopperConsistency", case_dir, "-coarse")
+    res = measure(case)
+    print(json.dumps(res, indent=1))
+    assert res["dischargedFraction"] > 0.999
+    assert res["excessFinesRelError"] < 1e-6
+    assert res["rise10to90Cells"] < 7
+    assert res["fall90to10Cells"] < 7
+    assert abs(res["sliceWidthAtHalf"] / res["initialSliceWidth"] - 1) < 0.05
+
+
+def test_short_hopper_segregation_in_time(case_dir):
+    case = run_tutorial("shortHopper6040", case_dir, "-coarse")
+    t = read_table(find_table(case))
+    assert np.abs(t["balanceError"]).max() < 1e-12
+    x, y = segregation_in_time(t, "fines", 20)
+    print("segregation in time:", np.round(y, 4))
+    assert abs(y[0] - 0.6) < 0.02
+    assert y[-1] < np.nanmax(y) - 0.04
+    # and the progress line was printed
+    log = (case / "log.granularSegregationFoam").read_text()
+    assert "Progress: t = " in log and "left ~" in log
