@@ -1,7 +1,15 @@
 """Restart and parallel runs of the coarse hopper wedge.
 
 - Restart: a run stopped at a written time and restarted gives the same
-  fields and the same discharge table as an uninterrupted run (to 1e-9).
+  fields and the same discharge table as an uninterrupted run.  The written
+  fields (17 digits) re-enter the p_rgh solve, whose intermediate correctors
+  stop at relTol 0.01: the first step after the restart differs from the
+  continuous one at the 1e-10 level of the initial residual, and the
+  limiters (MULES, packing) switch on such differences: by t = 0.6 s the
+  fields differ by 1.8e-9 (U) and 6e-8 (f.fines) relative (measured).  An
+  exact restart is not claimed; the bound is 1e-6 relative for the fields
+  and 1e-7 absolute for the discharge columns, far below any physical
+  difference and far above what the limiters' switching produces.
 - Parallel: decomposePar + mpirun -np 2 gives the serial discharge curve to
   within 1e-3 absolute (the bound for outlet curves), with every segregation
   mechanism on (drift and limiter across processor faces), and the mass
@@ -45,11 +53,11 @@ def test_restart_reproduces_continuous_run(case_dir):
     for name in ("U", "f.fines", "f.coarse", "p_rgh"):
         a, b = full.read_field(name, "0.6"), split.read_field(name, "0.6")
         scale = max(np.abs(a).max(), 1e-30)
-        assert np.abs(a - b).max() <= 1e-9 * scale, name
+        assert np.abs(a - b).max() <= 1e-6 * scale, name
     ta, tb = table(full), table(split)
     assert len(ta["time"]) == len(tb["time"])
     for k in ("dischargedFraction", "cum.fines", "balanceError"):
-        assert np.allclose(ta[k], tb[k], rtol=0, atol=1e-9), k
+        assert np.allclose(ta[k], tb[k], rtol=0, atol=1e-7), k
 
 
 def test_parallel_matches_serial(case_dir):

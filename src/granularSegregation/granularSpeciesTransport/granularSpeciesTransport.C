@@ -136,8 +136,19 @@ void Foam::granularSpeciesTransport::advect()
     const scalar cAlpha = controls.getOrDefault<scalar>("cAlpha", 0);
     const scalar fRef = controls.getOrDefault<scalar>("fCompression", fMax);
 
+    // Boundary values for the current flux: inletOutlet switches on the sign
+    // of phi, which the pressure corrector changed since the last step.
+    // With stale values an orifice face that turned to outflow would let no
+    // material out and pack its cell.
+    forAll(fs, i)
+    {
+        fs[i].correctBoundaryConditions();
+    }
+    mixture_.correctDensity();
+
     correctAir();
     air_.oldTime();
+
 
     const word fScheme("div(phi,f)");
     const word rScheme("div(phirb,f)");
@@ -183,8 +194,32 @@ void Foam::granularSpeciesTransport::advect()
         );
         const surfaceScalarField phir(phic*nHatf);
 
+        // Void room of a face: the smaller of its two cells', so that no
+        // compression flux enters or leaves a full cell (f >= fRef)
         const volScalarField voids(max(1 - f/fRef, scalar(0)));
-        const surfaceScalarField phirVoids(-fvc::flux(-phir, voids, rScheme));
+        surfaceScalarField voidsf
+        (
+            "voidsf",
+            fvc::interpolate(voids, "interpolate(voids)")
+        );
+        {
+            const labelUList& own = mesh_.owner();
+            const labelUList& nei = mesh_.neighbour();
+            forAll(own, facei)
+            {
+                voidsf[facei] = min(voids[own[facei]], voids[nei[facei]]);
+            }
+            forAll(voidsf.boundaryField(), patchi)
+            {
+                const fvPatchScalarField& vp = voids.boundaryField()[patchi];
+                if (vp.coupled())
+                {
+                    voidsf.boundaryFieldRef()[patchi] =
+                        min(vp.patchInternalField(), vp.patchNeighbourField());
+                }
+            }
+        }
+        const surfaceScalarField phirVoids(phir*voidsf);
 
         forAll(fs, i)
         {
@@ -235,6 +270,12 @@ void Foam::granularSpeciesTransport::advect()
     }
     mixture_.correctDensity();
 
+    if (debug)
+    {
+        Info<< "granularSpeciesTransport: max f after upwind "
+            << gMax(mixture_.f().primitiveField()) << endl;
+    }
+
     corrs.setSize(N);
     nAdvectLimited_ = limitDrift
     (
@@ -254,6 +295,12 @@ void Foam::granularSpeciesTransport::advect()
     }
 
     mixture_.correctDensity();
+
+    if (debug)
+    {
+        Info<< "granularSpeciesTransport: max f after advection "
+            << gMax(mixture_.f().primitiveField()) << endl;
+    }
 }
 
 
@@ -357,6 +404,12 @@ void Foam::granularSpeciesTransport::driftAndDiffuse()
     }
 
     mixture_.correctDensity();
+
+    if (debug)
+    {
+        Info<< "granularSpeciesTransport: max f after drift "
+            << gMax(mixture_.f().primitiveField()) << endl;
+    }
 }
 
 
@@ -370,12 +423,31 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     const label nIter
 )
 {
+    return limitDrift
+    (
+        mixture,
+        F,
+        deltaT,
+        nIter,
+        scalarField(mixture.mesh().nCells(), mixture.fMax())
+    );
+}
+
+
+Foam::label Foam::granularSpeciesTransport::limitDrift
+(
+    const granularMixture& mixture,
+    PtrList<surfaceScalarField>& F,
+    const scalar deltaT,
+    const label nIter,
+    const scalarField& fCap
+)
+{
     const fvMesh& mesh = mixture.mesh();
     const label N = mixture.nSpecies();
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
     const scalarField& V = mesh.V();
-    const scalar fMax = mixture.fMax();
     const scalarField& f = mixture.f().primitiveField();
     const label nCells = mesh.nCells();
 
@@ -606,7 +678,11 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         label nViolated = 0;
         forAll(li, celli)
         {
-            if (f[celli]*V[celli] + in[celli] - out[celli] > (fMax + tol)*V[celli])
+            if
+            (
+                f[celli]*V[celli] + in[celli] - out[celli]
+              > (fCap[celli] + tol)*V[celli]
+            )
             {
                 ++nViolated;
             }
@@ -633,10 +709,11 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             if
             (
                 f[celli]*V[celli] + in[celli] - out[celli]
-              > (fMax + tol)*V[celli]
+              > (fCap[celli] + tol)*V[celli]
             )
             {
-                const scalar room = (fMax - f[celli])*V[celli] + out[celli];
+                const scalar room =
+                    (fCap[celli] - f[celli])*V[celli] + out[celli];
                 li[celli] =
                     min
                     (
@@ -657,7 +734,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         {
             if (inUnlim[celli] > 0)
             {
-                const scalar room = (fMax - f[celli])*V[celli];
+                const scalar room = (fCap[celli] - f[celli])*V[celli];
                 li[celli] =
                     min(li[celli], max(room, scalar(0))/inUnlim[celli]);
             }
@@ -668,6 +745,19 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         WarningInFunction
             << "packing limiter did not converge in " << nIter
             << " iterations; strict limiting applied" << endl;
+    }
+
+    if (debug)
+    {
+        faceLambdas(lamI, lamB);
+        balance(in, out, true);
+        scalar worst = -GREAT;
+        forAll(li, celli)
+        {
+            worst = max(worst, f[celli] + (in[celli] - out[celli])/V[celli] - fCap[celli]);
+        }
+        Info<< "limitDrift: converged " << converged << ", max(f_new - cap) "
+            << worst << endl;
     }
 
     forAll(F, i)

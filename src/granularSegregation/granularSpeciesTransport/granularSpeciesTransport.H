@@ -174,6 +174,17 @@ public:
             const scalar deltaT,
             const label nIter
         );
+
+        //- As above with a cap on sum f_i per cell (<= fMax) instead of
+        //- fMax
+        static label limitDrift
+        (
+            const granularMixture& mixture,
+            PtrList<surfaceScalarField>& F,
+            const scalar deltaT,
+            const label nIter,
+            const scalarField& fCap
+        );
 };
 
 
