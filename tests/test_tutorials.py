@@ -63,3 +63,20 @@ def test_short_hopper_segregation_in_time(case_dir):
     # and the progress line was printed
     log = (case / "log.granularSegregationFoam").read_text()
     assert "Progress: t = " in log and "left ~" in log
+
+
+def test_short_hopper_parallel_matches_serial(case_dir):
+    """Allrun -parallel 2 (decomposePar, mpirun, reconstructPar) gives the
+    serial outlet curves to within 1e-3 absolute (measured: 1.4e-4 in the
+    segregation-in-time curve, 4e-5 in the discharged fraction)."""
+    serial = run_tutorial("shortHopper6040", case_dir / "serial", "-coarse")
+    par = run_tutorial("shortHopper6040", case_dir / "parallel", "-coarse", "-parallel", "2")
+    a, b = read_table(find_table(serial)), read_table(find_table(par))
+    _, ya = segregation_in_time(a, "fines", 20)
+    _, yb = segregation_in_time(b, "fines", 20)
+    assert np.nanmax(np.abs(ya - yb)) < 1e-3
+    fb = np.interp(a["time"], b["time"], b["dischargedFraction"])
+    assert np.abs(fb - a["dischargedFraction"]).max() < 1e-3
+    # reconstructPar wrote every time (the boundary conditions are loadable)
+    assert "FATAL" not in (par / "log.reconstructPar").read_text()
+    assert len([p for p in par.iterdir() if p.name.replace(".", "").isdigit()]) > 20

@@ -159,6 +159,7 @@ void Foam::coulombWallFrictionFvPatchVectorField::write(Ostream& os) const
     os.writeEntryIfDifferent<scalar>("pRef", 0, pRef_);
     os.writeEntryIfDifferent<word>("p", "p", pName_);
     os.writeEntryIfDifferent<word>("mu", "mu", muName_);
+    writeEntry("value", os);
 }
 
 

@@ -125,6 +125,8 @@ Foam::functionObjects::granularDischarge::granularDischarge
     other_(0),
     lastTimeIndex_(-1),
     progressInterval_(5),
+    stopAtFraction_(GREAT),
+    stopped_(false),
     clock_(),
     lastProgress_(0),
     startTime_(runTime.value()),
@@ -178,6 +180,7 @@ bool Foam::functionObjects::granularDischarge::read(const dictionary& dict)
     axis_ /= mag(axis_);
     origin_ = dict.getOrDefault<point>("origin", point::zero);
     progressInterval_ = dict.getOrDefault<scalar>("progressInterval", 5);
+    stopAtFraction_ = dict.getOrDefault<scalar>("stopAtFraction", GREAT);
     setRegions();
 
     const granularMixture& mix =
@@ -353,6 +356,14 @@ bool Foam::functionObjects::granularDischarge::execute()
             << (inventory + discharged + other_ - initialMass_)
               /max(initialMass_, VSMALL)
             << endl;
+    }
+
+    if (fraction >= stopAtFraction_ && !stopped_)
+    {
+        Info<< "granularDischarge: " << 100*fraction << " % discharged >= "
+            << 100*stopAtFraction_ << " %: writing and ending the run" << endl;
+        stopped_ = true;
+        const_cast<Time&>(time).writeAndEnd();
     }
 
     // Progress line every progressInterval seconds of wall time

@@ -48,6 +48,7 @@ Usage
             axis        (0 0 1);                 // optional
             origin      (0 0 0);                 // optional
             progressInterval 5;                  // optional [s of wall time]
+            stopAtFraction 0.9999;               // optional
         }
     }
     \endverbatim
@@ -60,6 +61,7 @@ Usage
         axis     | axis direction of the radial regions | no  | (0 0 1)
         origin   | a point on the axis                  | no  | (0 0 0)
         progressInterval | wall seconds between progress lines | no | 5
+        stopAtFraction | end the run (writing) once this fraction is discharged | no | none
     \endtable
 
 SourceFiles
@@ -125,6 +127,8 @@ class granularDischarge
 
         //- Progress reporting
         scalar progressInterval_;
+        scalar stopAtFraction_;
+        bool stopped_;
         clockTime clock_;
         scalar lastProgress_;
         scalar startTime_;
