@@ -1,12 +1,18 @@
 """The paper's hopper scenes at coarse resolution (tutorials/*/Allrun -coarse).
 
 hopperConsistency (Fig. 2): the fines-rich slice leaves whole.  Bounds:
-- the slice's excess fines mass leaves the hopper to 1e-6 relative;
-- 10-90 % rise and fall of its outflow signal within 7 cell layers: measured
-  5.3 and 5.7 layers at coarse and 4.3 and 4.4 at default resolution
-  (vanLeer), so 7 is the coarse measurement plus 25 %;
+- the slice's excess fines mass leaves the hopper to 1e-6 relative
+  (measured 2e-10);
+- 10-90 % rise and fall of its outflow signal, in units of the discharged
+  fraction: measured 0.036 and 0.038 at default resolution (2.5 mm,
+  vanLeer), 0.050 and 0.054 at coarse (5 mm).  The spread of a TVD-limited
+  front after a given travel grows like the square root of the cell size, so
+  the coarse run should give sqrt(2) x 0.037 = 0.052; the bound is that plus
+  20 %, 0.062;
 - its width at half height within 5 % of its initial width (0.0949 against
-  0.0944 measured): it is neither smeared nor lost.
+  0.0944 measured at coarse, 0.0943 at default): neither smeared nor lost;
+- the signal reaches its plateau (peak above 0.9 of the jump; upwind, for
+  comparison, reaches only 0.54 at coarse resolution).
 
 shortHopper6040 (Fig. 5): the outflow starts at the mixture's composition
 (first bin within 0.02 of 0.6) and is depleted of fines at the end of the
@@ -47,9 +53,10 @@ def test_consistency_slice_leaves_whole(case_dir):
     print(json.dumps(res, indent=1))
     assert res["dischargedFraction"] > 0.999
     assert res["excessFinesRelError"] < 1e-6
-    assert res["rise10to90Cells"] < 7
-    assert res["fall90to10Cells"] < 7
+    assert res["rise10to90"] < 0.062
+    assert res["fall90to10"] < 0.062
     assert abs(res["sliceWidthAtHalf"] / res["initialSliceWidth"] - 1) < 0.05
+    assert res["peak"] > 0.9
 
 
 def test_short_hopper_segregation_in_time(case_dir):
@@ -80,3 +87,16 @@ def test_short_hopper_parallel_matches_serial(case_dir):
     # reconstructPar wrote every time (the boundary conditions are loadable)
     assert "FATAL" not in (par / "log.reconstructPar").read_text()
     assert len([p for p in par.iterdir() if p.name.replace(".", "").isdigit()]) > 20
+
+
+def test_short_hopper_unstructured_gmsh_mesh(case_dir):
+    """The same case on the unstructured gmsh mesh (Allrun -coarse -gmsh):
+    it runs, the mass balance closes, and the outflow starts at the mixture's
+    composition, as on the blockMesh mesh."""
+    case = run_tutorial("shortHopper6040", case_dir, "-coarse", "-gmsh")
+    assert "axis" in (case / "constant/polyMesh/boundary").read_text()
+    t = read_table(find_table(case))
+    assert np.abs(t["balanceError"]).max() < 1e-12
+    assert t["dischargedFraction"][-1] > 0.99
+    _, y = segregation_in_time(t, "fines", 20)
+    assert abs(y[0] - 0.6) < 0.02

@@ -681,7 +681,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             if
             (
                 f[celli]*V[celli] + in[celli] - out[celli]
-              > (fCap[celli] + tol)*V[celli]
+              > (max(fCap[celli], f[celli]) + tol)*V[celli]
             )
             {
                 ++nViolated;
@@ -709,17 +709,24 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             if
             (
                 f[celli]*V[celli] + in[celli] - out[celli]
-              > (fCap[celli] + tol)*V[celli]
+              > (max(fCap[celli], f[celli]) + tol)*V[celli]
             )
             {
+                // a cell already above the cap (by the continuity error of
+                // phi in the upwind step) may not gain, but is not a
+                // violation of this limiter
                 const scalar room =
-                    (fCap[celli] - f[celli])*V[celli] + out[celli];
-                li[celli] =
-                    min
-                    (
-                        li[celli],
-                        max(room, scalar(0))/max(inUnlim[celli], VSMALL)
-                    );
+                    max((fCap[celli] - f[celli])*V[celli], scalar(0))
+                  + out[celli];
+                // room/inflow without overflow (inflow may be denormal);
+                // cut 1e-6 deeper than the exact ratio so that flow through
+                // a packed cell (inflow = outflow) settles in a few
+                // iterations instead of creeping towards the limit
+                if (inUnlim[celli] > room)
+                {
+                    li[celli] =
+                        min(li[celli], (1 - 1e-6)*room/inUnlim[celli]);
+                }
             }
         }
         lamIn.correctBoundaryConditions();
@@ -732,19 +739,22 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 
         forAll(li, celli)
         {
-            if (inUnlim[celli] > 0)
+            const scalar room =
+                max((fCap[celli] - f[celli])*V[celli], scalar(0));
+            if (inUnlim[celli] > room)
             {
-                const scalar room = (fCap[celli] - f[celli])*V[celli];
-                li[celli] =
-                    min(li[celli], max(room, scalar(0))/inUnlim[celli]);
+                li[celli] = min(li[celli], room/inUnlim[celli]);
             }
         }
         lamIn.correctBoundaryConditions();
         faceLambdas(lamI, lamB);
 
-        WarningInFunction
-            << "packing limiter did not converge in " << nIter
-            << " iterations; strict limiting applied" << endl;
+        if (debug)
+        {
+            Info<< "limitDrift: not converged in " << nIter
+                << " iterations; strict limiting applied" << endl;
+        }
+        nLimited = -nLimited - 1;
     }
 
     if (debug)
@@ -791,10 +801,18 @@ void Foam::granularSpeciesTransport::solve()
         rhoPhi_ += alphaPhis_[i]*(mixture_.rhoSpecies(i) - mixture_.rhoAir());
     }
 
-    if (nDriftLimited_ > 0)
+    // limitDrift returns -(n+1) when its strict fallback acted
+    for (const label n : {nAdvectLimited_, nDriftLimited_})
     {
-        Info<< "Packing limiter active in " << nDriftLimited_ << " cells"
-            << endl;
+        if (n > 0)
+        {
+            Info<< "Packing limiter active in " << n << " cells" << endl;
+        }
+        else if (n < 0)
+        {
+            Info<< "Packing limiter active in " << -n - 1 << " cells"
+                << " (strict fallback)" << endl;
+        }
     }
 
     forAll(alphaPhis_, i)

@@ -166,7 +166,8 @@ public:
         //- Limit face fluxes F (one per species, m3/s) so that over deltaT
         //- no species becomes negative and sum f_i does not exceed fMax,
         //- starting from the current fields.  Returns the number of cells
-        //- where the packing limit acted.
+        //- where the packing limit acted, as -(n+1) if the strict fallback
+        //- was needed.
         static label limitDrift
         (
             const granularMixture& mixture,

@@ -374,7 +374,12 @@ bool Foam::functionObjects::granularDischarge::execute()
         lastProgress_ = wall;
         const scalar done = time.value() - startTime_;
         const scalar todo = time.endTime().value() - time.value();
-        const scalar left = done > 0 ? wall*todo/done : 0;
+        scalar left = done > 0 ? wall*todo/done : 0;
+        if (stopAtFraction_ <= 1 && fraction > 0.01)
+        {
+            // the run ends when the hopper is empty: extrapolate the rate
+            left = min(left, wall*max(stopAtFraction_ - fraction, 0)/fraction);
+        }
 
         Info<< "Progress: t = " << time.timeName() << " s of "
             << time.endTime().value() << " s, discharged "

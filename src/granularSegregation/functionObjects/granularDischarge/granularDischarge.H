@@ -33,7 +33,8 @@ Description
 
     Progress: every progressInterval seconds of wall time a line
     "Progress: t = ... of ..., discharged ..., wall ... s, left ~... s"; the
-    estimate of the wall time left extrapolates the rate of simulated time.
+    estimate of the wall time left extrapolates the rate of simulated time,
+    or (with stopAtFraction) the rate of discharge if that ends sooner.
 
 Usage
     \verbatim
