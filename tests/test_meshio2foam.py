@@ -67,6 +67,6 @@ def test_meshio_vtu_round_trip(case_dir):
     back = meshio.read(vtu)
     pts, faces, owner, neighbour, patches = convert(back)
     n_vol = sum(len(c.data) for c in mesh.cells if c.type == "wedge")
-    assert int(owner.max()) + 1 == n_vol
+    assert int(max(owner.max(), neighbour.max())) + 1 == n_vol
     write_polymesh(case.root, pts, faces, owner, neighbour, patches)
     assert "Mesh OK." in case.run("checkMesh").stdout

@@ -146,6 +146,49 @@ Mesh.MshFileVersion = 2.2;
 """
 
 
+def gmsh_geo_3d(h: Hopper, cell_size: float, r_axis: float = 2e-4) -> str:
+    """gmsh .geo of the full 3D hopper: the same r-z profile revolved in
+    four quarter turns (gmsh extrudes at most half a turn at once), meshed
+    with prisms (one layer per cell size of arc at the wall).  As for the
+    slice, the profile stops r_axis short of the axis, which leaves a thin
+    'axis' patch (slip for U)."""
+    r0 = 0.5 * h.orifice_diameter
+    R = 0.5 * h.cylinder_diameter
+    hc, H = h.cone_height, h.height
+    layers = max(4, round(0.5 * math.pi * R / cell_size))
+    return f"""// Full 3D hopper: cylinder D={h.cylinder_diameter} H={h.cylinder_height}, cone
+// half-angle {h.half_angle} deg, orifice {h.orifice_diameter}
+lc = {cell_size};
+Point(1) = {{{r_axis}, 0, 0, lc}};
+Point(2) = {{{r0}, 0, 0, lc}};
+Point(3) = {{{R}, 0, {hc}, lc}};
+Point(4) = {{{R}, 0, {H}, lc}};
+Point(5) = {{{r_axis}, 0, {H}, lc}};
+Line(1) = {{1, 2}};
+Line(2) = {{2, 3}};
+Line(3) = {{3, 4}};
+Line(4) = {{4, 5}};
+Line(5) = {{5, 1}};
+Curve Loop(1) = {{1, 2, 3, 4, 5}};
+Plane Surface(1) = {{1}};
+s = 1;
+orifice[] = {{}}; walls[] = {{}}; top[] = {{}}; axis[] = {{}}; vol[] = {{}};
+For q In {{0:3}}
+  out[] = Extrude {{{{0, 0, 1}}, {{0, 0, 0}}, Pi/2}} {{ Surface{{s}}; Layers{{{layers}}}; Recombine; }};
+  s = out[0];
+  vol[] += out[1];
+  orifice[] += out[2]; walls[] += {{out[3], out[4]}}; top[] += out[5]; axis[] += out[6];
+EndFor
+Coherence;
+Physical Surface("orifice") = {{orifice[]}};
+Physical Surface("walls") = {{walls[]}};
+Physical Surface("top") = {{top[]}};
+Physical Surface("axis") = {{axis[]}};
+Physical Volume("hopper") = {{vol[]}};
+Mesh.MshFileVersion = 2.2;
+"""
+
+
 def cells_for(h: Hopper, dr: float) -> tuple[int, int, int]:
     """Radial and axial cell counts for a target cell size dr [m]."""
     nr = max(2, round(0.5 * h.cylinder_diameter / dr))
@@ -163,6 +206,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cell-size", type=float, default=0.005, help="target cell size [m]")
     ap.add_argument("--gmsh", action="store_true",
                     help="write system/hopper.geo (unstructured) instead of blockMeshDict")
+    ap.add_argument("--full3d", action="store_true",
+                    help="with --gmsh: the full 3D hopper instead of the wedge slice")
     args = ap.parse_args(argv)
 
     h = Hopper(args.cylinder_diameter, args.cylinder_height, args.orifice_diameter,
@@ -170,7 +215,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.gmsh:
         out = args.case / "system" / "hopper.geo"
         out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(gmsh_geo(h, args.cell_size))
+        out.write_text(gmsh_geo_3d(h, args.cell_size) if args.full3d
+                       else gmsh_geo(h, args.cell_size))
         print(f"{out}: cone height {h.cone_height:.4f} m, cell size {args.cell_size}")
         return 0
     nr, nzc, nzy = cells_for(h, args.cell_size)

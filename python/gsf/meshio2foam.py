@@ -163,7 +163,7 @@ def main(argv: list[str] | None = None) -> int:
     mesh = meshio.read(args.mesh)
     pts, faces, owner, neighbour, patches = convert(mesh, types)
     write_polymesh(args.case, pts, faces, owner, neighbour, patches)
-    ncells = int(owner.max()) + 1
+    ncells = int(max(owner.max(), neighbour.max() if len(neighbour) else 0)) + 1
     print(f"{args.case}/constant/polyMesh: {ncells} cells, {len(faces)} faces, patches "
           + ", ".join(f"{n} ({t}, {c})" for n, t, _, c in patches))
     return 0
