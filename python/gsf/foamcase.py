@@ -67,12 +67,7 @@ class Case:
         time: str = "0",
         dims: str = "[0 0 0 0 0 0 0]",
     ) -> None:
-        self.write(
-            f"{time}/{name}",
-            f"dimensions {dims};\n\ninternalField {_field_text(internal, 1)};\n\n"
-            f"boundaryField\n{{\n{boundary}\n}}\n",
-            cls="volScalarField",
-        )
+        self._write_field(name, internal, boundary, time, dims, "volScalarField", 1)
 
     def write_vector_field(
         self,
@@ -82,11 +77,14 @@ class Case:
         time: str = "0",
         dims: str = "[0 1 -1 0 0 0 0]",
     ) -> None:
+        self._write_field(name, internal, boundary, time, dims, "volVectorField", 3)
+
+    def _write_field(self, name, internal, boundary, time, dims, cls, ncmp) -> None:
         self.write(
             f"{time}/{name}",
-            f"dimensions {dims};\n\ninternalField {_field_text(internal, 3)};\n\n"
+            f"dimensions {dims};\n\ninternalField {_field_text(internal, ncmp)};\n\n"
             f"boundaryField\n{{\n{boundary}\n}}\n",
-            cls="volVectorField",
+            cls=cls,
         )
 
     # -- running -------------------------------------------------------------

@@ -107,19 +107,13 @@ mergePatchPairs ();
 """
 
 
-def gmsh_geo(h: Hopper, cell_size: float, r_axis: float = 2e-4) -> str:
-    """gmsh .geo of the same hopper slice, unstructured: the r-z profile is
-    meshed with triangles and rotated by the slice angle in one layer of
-    prisms.  The profile stops r_axis short of the axis (a rotation of
-    points on the axis would give degenerate cells); that sliver is a patch
-    'axis' (slip for U).  Physical groups name the patches."""
+def _profile_geo(h: Hopper, cell_size: float, r_axis: float) -> str:
+    """gmsh text of the hopper's r-z profile as Plane Surface(1) in the x-z
+    plane, r_axis short of the axis."""
     r0 = 0.5 * h.orifice_diameter
     R = 0.5 * h.cylinder_diameter
     hc, H = h.cone_height, h.height
-    half = math.radians(0.5 * h.slice_angle)
-    return f"""// Hopper slice: cylinder D={h.cylinder_diameter} H={h.cylinder_height}, cone
-// half-angle {h.half_angle} deg, orifice {h.orifice_diameter}, slice {h.slice_angle} deg
-lc = {cell_size};
+    return f"""lc = {cell_size};
 Point(1) = {{{r_axis}, 0, 0, lc}};
 Point(2) = {{{r0}, 0, 0, lc}};
 Point(3) = {{{R}, 0, {hc}, lc}};
@@ -131,7 +125,19 @@ Line(3) = {{3, 4}};   // cylinder wall
 Line(4) = {{4, 5}};   // top
 Line(5) = {{5, 1}};   // axis
 Curve Loop(1) = {{1, 2, 3, 4, 5}};
-Plane Surface(1) = {{1}};
+Plane Surface(1) = {{1}};"""
+
+
+def gmsh_geo(h: Hopper, cell_size: float, r_axis: float = 2e-4) -> str:
+    """gmsh .geo of the same hopper slice, unstructured: the r-z profile is
+    meshed with triangles and rotated by the slice angle in one layer of
+    prisms.  The profile stops r_axis short of the axis (a rotation of
+    points on the axis would give degenerate cells); that sliver is a patch
+    'axis' (slip for U).  Physical groups name the patches."""
+    half = math.radians(0.5 * h.slice_angle)
+    return f"""// Hopper slice: cylinder D={h.cylinder_diameter} H={h.cylinder_height}, cone
+// half-angle {h.half_angle} deg, orifice {h.orifice_diameter}, slice {h.slice_angle} deg
+{_profile_geo(h, cell_size, r_axis)}
 Rotate {{{{0, 0, 1}}, {{0, 0, 0}}, {-half:.15g}}} {{ Surface{{1}}; }}
 out[] = Extrude {{{{0, 0, 1}}, {{0, 0, 0}}, {2 * half:.15g}}} {{ Surface{{1}}; Layers{{1}}; Recombine; }};
 // out[0] back, out[1] volume, out[2..6] from lines 1..5
@@ -152,25 +158,10 @@ def gmsh_geo_3d(h: Hopper, cell_size: float, r_axis: float = 2e-4) -> str:
     with prisms (one layer per cell size of arc at the wall).  As for the
     slice, the profile stops r_axis short of the axis, which leaves a thin
     'axis' patch (slip for U)."""
-    r0 = 0.5 * h.orifice_diameter
-    R = 0.5 * h.cylinder_diameter
-    hc, H = h.cone_height, h.height
-    layers = max(4, round(0.5 * math.pi * R / cell_size))
+    layers = max(4, round(0.25 * math.pi * h.cylinder_diameter / cell_size))
     return f"""// Full 3D hopper: cylinder D={h.cylinder_diameter} H={h.cylinder_height}, cone
 // half-angle {h.half_angle} deg, orifice {h.orifice_diameter}
-lc = {cell_size};
-Point(1) = {{{r_axis}, 0, 0, lc}};
-Point(2) = {{{r0}, 0, 0, lc}};
-Point(3) = {{{R}, 0, {hc}, lc}};
-Point(4) = {{{R}, 0, {H}, lc}};
-Point(5) = {{{r_axis}, 0, {H}, lc}};
-Line(1) = {{1, 2}};
-Line(2) = {{2, 3}};
-Line(3) = {{3, 4}};
-Line(4) = {{4, 5}};
-Line(5) = {{5, 1}};
-Curve Loop(1) = {{1, 2, 3, 4, 5}};
-Plane Surface(1) = {{1}};
+{_profile_geo(h, cell_size, r_axis)}
 s = 1;
 orifice[] = {{}}; walls[] = {{}}; top[] = {{}}; axis[] = {{}}; vol[] = {{}};
 For q In {{0:3}}
