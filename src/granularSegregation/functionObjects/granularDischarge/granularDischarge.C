@@ -358,8 +358,10 @@ bool Foam::functionObjects::granularDischarge::execute()
             << endl;
     }
 
+    bool stopNow = false;
     if (fraction >= stopAtFraction_ && !stopped_)
     {
+        stopNow = true;
         Info<< "granularDischarge: " << 100*fraction << " % discharged >= "
             << 100*stopAtFraction_ << " %: writing and ending the run" << endl;
         stopped_ = true;
@@ -369,7 +371,7 @@ bool Foam::functionObjects::granularDischarge::execute()
     // Progress line every progressInterval seconds of wall time
     const scalar wall = clock_.elapsedTime();
     const bool last = time.value() >= time.endTime().value() - 0.5*deltaT;
-    if (wall - lastProgress_ >= progressInterval_ || last)
+    if (wall - lastProgress_ >= progressInterval_ || last || stopNow)
     {
         lastProgress_ = wall;
         const scalar done = time.value() - startTime_;
