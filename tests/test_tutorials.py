@@ -67,7 +67,9 @@ def test_short_hopper_segregation_in_time(case_dir):
     print("segregation in time:", np.round(y, 4))
     assert abs(y[0] - 0.6) < 0.02
     assert y[-1] < np.nanmax(y) - 0.04
-    # and the progress line was printed
+    # ParaView's reader file is there after Allrun, and the progress line
+    # was printed
+    assert (case / "shortHopper6040.foam").exists()
     log = (case / "log.granularSegregationFoam").read_text()
     assert "Progress: t = " in log and "left ~" in log
 
