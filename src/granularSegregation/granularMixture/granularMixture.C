@@ -249,36 +249,6 @@ Foam::label Foam::granularMixture::index(const word& name) const
 }
 
 
-Foam::tmp<Foam::volScalarField> Foam::granularMixture::dMean() const
-{
-    tmp<volScalarField> tnum
-    (
-        volScalarField::New
-        (
-            "dMean",
-            mesh_,
-            dimensionedScalar(dimLength, Zero)
-        )
-    );
-    volScalarField den
-    (
-        IOobject("dMeanDen", mesh_.time().timeName(), mesh_),
-        mesh_,
-        dimensionedScalar("small", dimless, SMALL)
-    );
-
-    forAll(fs_, i)
-    {
-        tnum.ref() += fs_[i]*d(i);
-        den += fs_[i];
-    }
-
-    tnum.ref() /= den;
-
-    return tnum;
-}
-
-
 Foam::tmp<Foam::surfaceScalarField> Foam::granularMixture::bedFaces() const
 {
     tmp<surfaceScalarField> tbed

@@ -190,8 +190,6 @@ public:
             const volScalarField& rho() const { return rho_; }
             const volScalarField& mu() const { return mu_; }
 
-            //- Mass-weighted (Sauter-free) mean diameter of the solids
-            tmp<volScalarField> dMean() const;
 
             const granularViscosityModel& viscosity() const
             {

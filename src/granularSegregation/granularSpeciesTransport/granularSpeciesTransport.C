@@ -125,6 +125,27 @@ void Foam::granularSpeciesTransport::correctAir()
 }
 
 
+void Foam::granularSpeciesTransport::applyFluxes
+(
+    const PtrList<surfaceScalarField>& F,
+    const scalar deltaT
+)
+{
+    PtrList<volScalarField>& fs = mixture_.fs();
+
+    forAll(fs, i)
+    {
+        volScalarField& fi = fs[i];
+        fi.primitiveFieldRef() -=
+            deltaT*fvc::surfaceIntegrate(F[i])().primitiveField();
+        fi.correctBoundaryConditions();
+        alphaPhis_[i] += F[i];
+    }
+
+    mixture_.correctDensity();
+}
+
+
 void Foam::granularSpeciesTransport::advect()
 {
     const label N = mixture_.nSpecies();
@@ -148,7 +169,6 @@ void Foam::granularSpeciesTransport::advect()
 
     correctAir();
     air_.oldTime();
-
 
     const word fScheme("div(phi,f)");
     const word rScheme("div(phirb,f)");
@@ -285,16 +305,7 @@ void Foam::granularSpeciesTransport::advect()
         controls.getOrDefault<label>("nDriftLimiterIter", 20)
     );
 
-    forAll(fs, i)
-    {
-        volScalarField& fi = fs[i];
-        fi.primitiveFieldRef() -=
-            deltaT*fvc::surfaceIntegrate(corrs[i])().primitiveField();
-        fi.correctBoundaryConditions();
-        alphaPhis_[i] += corrs[i];
-    }
-
-    mixture_.correctDensity();
+    applyFluxes(corrs, deltaT);
 
     if (debug)
     {
@@ -393,17 +404,7 @@ void Foam::granularSpeciesTransport::driftAndDiffuse()
 
     nDriftLimited_ = limitDrift(mixture_, F, deltaT, nIter);
 
-    forAll(fs, i)
-    {
-        volScalarField& fi = fs[i];
-        fi.primitiveFieldRef() -=
-            deltaT*fvc::surfaceIntegrate(F[i])().primitiveField();
-        fi.correctBoundaryConditions();
-
-        alphaPhis_[i] += F[i];
-    }
-
-    mixture_.correctDensity();
+    applyFluxes(F, deltaT);
 
     if (debug)
     {
@@ -423,26 +424,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     const label nIter
 )
 {
-    return limitDrift
-    (
-        mixture,
-        F,
-        deltaT,
-        nIter,
-        scalarField(mixture.mesh().nCells(), mixture.fMax())
-    );
-}
-
-
-Foam::label Foam::granularSpeciesTransport::limitDrift
-(
-    const granularMixture& mixture,
-    PtrList<surfaceScalarField>& F,
-    const scalar deltaT,
-    const label nIter,
-    const scalarField& fCap
-)
-{
+    const scalar fCap = mixture.fMax();
     const fvMesh& mesh = mixture.mesh();
     const label N = mixture.nSpecies();
     const labelUList& own = mesh.owner();
@@ -681,7 +663,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             if
             (
                 f[celli]*V[celli] + in[celli] - out[celli]
-              > (max(fCap[celli], f[celli]) + tol)*V[celli]
+              > (max(fCap, f[celli]) + tol)*V[celli]
             )
             {
                 ++nViolated;
@@ -709,14 +691,14 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             if
             (
                 f[celli]*V[celli] + in[celli] - out[celli]
-              > (max(fCap[celli], f[celli]) + tol)*V[celli]
+              > (max(fCap, f[celli]) + tol)*V[celli]
             )
             {
                 // a cell already above the cap (by the continuity error of
                 // phi in the upwind step) may not gain, but is not a
                 // violation of this limiter
                 const scalar room =
-                    max((fCap[celli] - f[celli])*V[celli], scalar(0))
+                    max((fCap - f[celli])*V[celli], scalar(0))
                   + out[celli];
                 // room/inflow without overflow (inflow may be denormal);
                 // cut 1e-6 deeper than the exact ratio so that flow through
@@ -740,7 +722,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         forAll(li, celli)
         {
             const scalar room =
-                max((fCap[celli] - f[celli])*V[celli], scalar(0));
+                max((fCap - f[celli])*V[celli], scalar(0));
             if (inUnlim[celli] > room)
             {
                 li[celli] = min(li[celli], room/inUnlim[celli]);
@@ -764,7 +746,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         scalar worst = -GREAT;
         forAll(li, celli)
         {
-            worst = max(worst, f[celli] + (in[celli] - out[celli])/V[celli] - fCap[celli]);
+            worst = max(worst, f[celli] + (in[celli] - out[celli])/V[celli] - fCap);
         }
         Info<< "limitDrift: converged " << converged << ", max(f_new - cap) "
             << worst << endl;
@@ -825,12 +807,6 @@ void Foam::granularSpeciesTransport::solve()
     }
     Info<< "Solids: max f = " << gMax(mixture_.f().primitiveField())
         << " (fMax " << mixture_.fMax() << ")" << endl;
-}
-
-
-void Foam::granularSpeciesTransport::initRhoPhi()
-{
-    rhoPhi_ = fvc::interpolate(mixture_.rho())*phi_;
 }
 
 

@@ -125,6 +125,14 @@ class granularSpeciesTransport
         //- Update air = 1 - f including the boundary values
         void correctAir();
 
+        //- Apply limited face fluxes (one per species) over deltaT, add
+        //- them to alphaPhi and update the mixture
+        void applyFluxes
+        (
+            const PtrList<surfaceScalarField>& F,
+            const scalar deltaT
+        );
+
 
 public:
 
@@ -159,9 +167,6 @@ public:
 
         const surfaceScalarField& rhoPhi() const { return rhoPhi_; }
 
-        //- Recompute rhoPhi from phi and the current fields (first-order,
-        //- for start-up before the first species step)
-        void initRhoPhi();
 
         //- Limit face fluxes F (one per species, m3/s) so that over deltaT
         //- no species becomes negative and sum f_i does not exceed fMax,
@@ -176,16 +181,6 @@ public:
             const label nIter
         );
 
-        //- As above with a cap on sum f_i per cell (<= fMax) instead of
-        //- fMax
-        static label limitDrift
-        (
-            const granularMixture& mixture,
-            PtrList<surfaceScalarField>& F,
-            const scalar deltaT,
-            const label nIter,
-            const scalarField& fCap
-        );
 };
 
 
