@@ -90,6 +90,7 @@ def fv_solution(
     c_alpha: float = 0.0,
     momentum_predictor: bool = False,
     f_compression: float = 0.45,
+    consistent: bool = False,
 ) -> str:
     return f"""solvers
 {{
@@ -132,6 +133,7 @@ PIMPLE
     nOuterCorrectors {n_outer};
     nCorrectors     {n_correctors};
     nNonOrthogonalCorrectors {non_orth};
+    consistent      {"yes" if consistent else "no"};
     pRefCell        0;
     pRefValue       0;
 }}
@@ -152,17 +154,18 @@ def granular_properties(
     segregation: str = "model none;",
     extra: str = "",
     air: tuple[float, float] = (1.2, 1.8e-5),
+    viscosity: str | None = None,
 ) -> str:
-    """species: name -> (diameter m, solids density kg/m3)."""
+    """species: name -> (diameter m, solids density kg/m3); viscosity: the
+    body of the granularViscosity dictionary (default: constant mu_gran)."""
     lines = [f"species ({' '.join(species)});"]
     for name, (d, rho) in species.items():
         lines.append(f"{name} {{ d {d:.12g}; rho {rho:.12g}; }}")
     lines.append(f"air {{ rho {air[0]:.12g}; mu {air[1]:.12g}; }}")
     lines.append(f"fMax {f_max:.12g};")
-    lines.append(
-        "granularViscosity { model constant; constantCoeffs { mu "
-        f"{mu_gran:.12g}; }} }}"
-    )
+    if viscosity is None:
+        viscosity = f"model constant; constantCoeffs {{ mu {mu_gran:.12g}; }}"
+    lines.append(f"granularViscosity\n{{\n{viscosity}\n}}")
     lines.append(f"segregationFlux\n{{\n{segregation}\n}}")
     lines.append(extra)
     return "\n".join(lines) + "\n"

@@ -321,7 +321,7 @@ void Foam::granularMixture::correctDensity()
 void Foam::granularMixture::correctViscosity()
 {
     viscosity_->correct();
-    mu_ = f_*viscosity_->muGran() + (1 - f_)*muAir_;
+    mu_ = viscosity_->solidsWeight()*viscosity_->muGran() + (1 - f_)*muAir_;
 }
 
 

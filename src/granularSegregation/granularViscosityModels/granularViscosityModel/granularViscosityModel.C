@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "granularViscosityModel.H"
+#include "granularMixture.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,6 +32,15 @@ Foam::granularViscosityModel::granularViscosityModel
             << "Missing sub-dictionary '" << type << "Coeffs' in "
             << dict.name() << nl << exit(FatalIOError);
     }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField>
+Foam::granularViscosityModel::solidsWeight() const
+{
+    return tmp<volScalarField>::New("solidsWeight", mixture_.f());
 }
 
 

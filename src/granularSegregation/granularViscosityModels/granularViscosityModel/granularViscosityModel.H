@@ -111,6 +111,11 @@ public:
         //- Granular pseudo-viscosity [Pa s]
         virtual tmp<volScalarField> muGran() const = 0;
 
+        //- Weight w of muGran in the bulk viscosity,
+        //  mu_b = w mu_gran + (1 - f) mu_air.  Default: the solids fraction
+        //  f, the paper's eq. (1b)
+        virtual tmp<volScalarField> solidsWeight() const;
+
         //- Update from the current flow (called once per outer corrector)
         virtual void correct() {}
 };
