@@ -196,9 +196,9 @@ def read_internal_field(path: Path, n_cells: int) -> np.ndarray:
         raise ValueError(f"cannot parse internalField of {path}")
     kind, n = m.group(1), int(m.group(2))
     body = text[m.end():]
-    body = body[: body.index("\n)")]
     if kind == "scalar":
-        return np.array(body.split(), dtype=float)[:n]
+        # long lists end with a line ")", short ones (<= 10) are inline
+        return np.array(body[: body.index(")")].split(), dtype=float)[:n]
     num = "(" + _NUM + ")"
     rows = re.findall(r"\(\s*" + num + r"\s+" + num + r"\s+" + num + r"\s*\)", body)
     return np.array(rows[:n], dtype=float)

@@ -1,10 +1,7 @@
-// Pressure corrector (p_rgh formulation, as interFoam); with
-// PIMPLE { consistent yes; } the SIMPLEC form of pimpleFoam: the pressure
-// equation uses 1/(A - H1) instead of 1/A, which keeps the pressure-velocity
-// coupling well conditioned where the viscous number mu dt/(rho dx^2) is large
-// (capped mu(I) viscosity in static zones)
+// Pressure corrector (p_rgh formulation, as interFoam)
 {
     volScalarField rAU("rAU", 1.0/UEqn.A());
+    surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
     volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
     surfaceScalarField phiHbyA
     (
@@ -17,19 +14,6 @@
     {
         adjustPhi(phiHbyA, U, p_rgh);
     }
-
-    tmp<volScalarField> rAtU(rAU);
-
-    if (pimple.consistent())
-    {
-        rAtU = 1.0/max(1.0/rAU - UEqn.H1(), 0.1/rAU);
-
-        const surfaceScalarField snGradp(fvc::snGrad(p_rgh)*mesh.magSf());
-        phiHbyA += fvc::interpolate(rAtU() - rAU)*snGradp;
-        HbyA -= (rAU - rAtU())*recon.reconstruct(snGradp);
-    }
-
-    surfaceScalarField rAUf("rAUf", fvc::interpolate(rAtU()));
 
     surfaceScalarField phig(-ghf*fvc::snGrad(rho)*rAUf*mesh.magSf());
 
@@ -55,7 +39,7 @@
 
             p_rgh.relax();
 
-            U = HbyA + rAtU()*recon.reconstruct((phig - p_rghEqn.flux())/rAUf);
+            U = HbyA + rAU*recon.reconstruct((phig - p_rghEqn.flux())/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }

@@ -15,13 +15,15 @@ coulombWallFrictionFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    partialSlipFvPatchVectorField(p, iF),
+    directionMixedFvPatchVectorField(p, iF),
     muW_(0),
     pRef_(0),
     pName_("p"),
     muName_("mu")
 {
     refValue() = Zero;
+    refGrad() = Zero;
+    valueFraction() = symmTensor::I;
 }
 
 
@@ -33,7 +35,7 @@ coulombWallFrictionFvPatchVectorField
     const dictionary& dict
 )
 :
-    partialSlipFvPatchVectorField(p, iF),
+    directionMixedFvPatchVectorField(p, iF),
     muW_(dict.get<scalar>("muW")),
     pRef_(dict.getOrDefault<scalar>("pRef", 0)),
     pName_(dict.getOrDefault<word>("p", "p")),
@@ -48,17 +50,19 @@ coulombWallFrictionFvPatchVectorField
     }
 
     // Wall velocity (a moving wall): zero by default
-    refValue() =
-        dict.found("refValue")
-      ? vectorField("refValue", dict, p.size())
-      : vectorField(p.size(), Zero);
+    refValue() = Zero;
+    refGrad() = Zero;
+    valueFraction() = symmTensor::I;
 
-    valueFraction() =
-        dict.found("valueFraction")
-      ? scalarField("valueFraction", dict, p.size())
-      : scalarField(p.size(), 1.0);
+    if (dict.found("value"))
+    {
+        fvPatchVectorField::operator=(vectorField("value", dict, p.size()));
+    }
+    else
+    {
+        fvPatchVectorField::operator=(Zero);
+    }
 
-    evaluate();
 }
 
 
@@ -71,7 +75,7 @@ coulombWallFrictionFvPatchVectorField
     const fvPatchFieldMapper& mapper
 )
 :
-    partialSlipFvPatchVectorField(ptf, p, iF, mapper),
+    directionMixedFvPatchVectorField(ptf, p, iF, mapper),
     muW_(ptf.muW_),
     pRef_(ptf.pRef_),
     pName_(ptf.pName_),
@@ -85,7 +89,7 @@ coulombWallFrictionFvPatchVectorField
     const coulombWallFrictionFvPatchVectorField& ptf
 )
 :
-    partialSlipFvPatchVectorField(ptf),
+    directionMixedFvPatchVectorField(ptf),
     muW_(ptf.muW_),
     pRef_(ptf.pRef_),
     pName_(ptf.pName_),
@@ -100,7 +104,7 @@ coulombWallFrictionFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF
 )
 :
-    partialSlipFvPatchVectorField(ptf, iF),
+    directionMixedFvPatchVectorField(ptf, iF),
     muW_(ptf.muW_),
     pRef_(ptf.pRef_),
     pName_(ptf.pName_),
@@ -133,28 +137,41 @@ void Foam::coulombWallFrictionFvPatchVectorField::updateCoeffs()
         const vectorField n(patch().nf());
         const vectorField Uc(patchInternalField());
         const vectorField Ut(Uc - n*(n & Uc));
+        const scalarField& dc = patch().deltaCoeffs();
 
-        const scalarField tauNoSlip(mup*patch().deltaCoeffs()*mag(Ut));
-        const scalarField tauMax(muW_*max(pp - pRef_, scalar(0)));
+        vectorField& rg = refGrad();
+        symmTensorField& vf = valueFraction();
 
-        scalarField& w = valueFraction();
-
-        forAll(w, facei)
+        forAll(vf, facei)
         {
-            w[facei] =
-                (tauNoSlip[facei] > tauMax[facei])
-              ? tauMax[facei]/tauNoSlip[facei]
-              : 1.0;
+            const scalar magUt = mag(Ut[facei]);
+            const scalar mu = max(mup[facei], VSMALL);
+            const scalar tauNoSlip = mu*dc[facei]*magUt;
+            const scalar tauMax = muW_*max(pp[facei] - pRef_, scalar(0));
+
+            if (tauNoSlip <= tauMax || magUt < VSMALL)
+            {
+                // stick
+                vf[facei] = symmTensor::I;
+                rg[facei] = Zero;
+            }
+            else
+            {
+                // slip with the Coulomb traction against the slip direction
+                vf[facei] = sqr(n[facei]);
+                rg[facei] = -(tauMax/mu)*Ut[facei]/magUt;
+            }
         }
+        refValue() = Zero;
     }
 
-    partialSlipFvPatchVectorField::updateCoeffs();
+    directionMixedFvPatchVectorField::updateCoeffs();
 }
 
 
 void Foam::coulombWallFrictionFvPatchVectorField::write(Ostream& os) const
 {
-    partialSlipFvPatchVectorField::write(os);
+    fvPatchVectorField::write(os);
     os.writeEntry("muW", muW_);
     os.writeEntryIfDifferent<scalar>("pRef", 0, pRef_);
     os.writeEntryIfDifferent<word>("p", "p", pName_);

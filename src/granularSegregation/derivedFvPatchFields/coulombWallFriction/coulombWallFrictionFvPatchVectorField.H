@@ -7,20 +7,23 @@ Class
 Description
     \brief Coulomb wall friction for the bulk velocity: the wall sticks while
     the no-slip wall shear stress is below mu_w times the normal stress, and
-    slips with the traction mu_w sigma_n above it.
+    slips with the traction mu_w sigma_n, opposing the slip, above it.
 
-    A partialSlip condition whose value fraction is set every time step:
+    A directionMixed condition set every time the coefficients are updated:
     \f[
-        \tau_{ns} = \mu_b \,|u_{t,c}|\,\Delta^{-1}, \quad
-        \tau_{max} = \mu_w \max(p - p_{ref}, 0), \quad
-        w = \min(1, \tau_{max}/\tau_{ns})
+        \tau_{ns} = \mu_b \,|u_{t,c}|\,\Delta^{-1}, \qquad
+        \tau_{max} = \mu_w \max(p - p_{ref}, 0)
     \f]
-    and the wall velocity \f$ u_w = (1-w)\, u_{t,c} \f$ makes the viscous
-    traction \f$ \mu_b (u_{t,c} - u_w)\Delta^{-1} \f$ equal
-    \f$ \min(\tau_{ns}, \tau_{max}) \f$.  The normal stress is the bulk
-    pressure above the reference (the wall-normal viscous stress of an
-    incompressible bulk is zero at a wall).  This is the paper's
-    normal-stress-dependent wall friction in eq. (1).
+    with \f$u_{t,c}\f$ the tangential velocity of the wall cell.  If
+    \f$\tau_{ns} \le \tau_{max}\f$ the wall sticks (u = 0); otherwise the
+    normal component is zero and the tangential one has the gradient
+    \f$-\tau_{max}\,\hat u_{t,c}/\mu_b\f$, i.e. the viscous traction is
+    exactly \f$\tau_{max}\f$ whatever the slip speed (a partial-slip
+    fraction computed from the previous velocity would act as a drag
+    proportional to the new one and hold a sliding layer back).  The normal
+    stress is the bulk pressure above the reference (the wall-normal viscous
+    stress of an incompressible bulk is zero at a wall).  This is the
+    paper's normal-stress-dependent wall friction in eq. (1).
 
 Usage
     \verbatim
@@ -43,7 +46,7 @@ SourceFiles
 #ifndef coulombWallFrictionFvPatchVectorField_H
 #define coulombWallFrictionFvPatchVectorField_H
 
-#include "partialSlipFvPatchFields.H"
+#include "directionMixedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -56,7 +59,7 @@ namespace Foam
 
 class coulombWallFrictionFvPatchVectorField
 :
-    public partialSlipFvPatchVectorField
+    public directionMixedFvPatchVectorField
 {
     // Private Data
 

@@ -316,20 +316,22 @@ void Foam::granularViscosityModels::muI::correct()
         mu_.primitiveFieldRef()
     );
 
-    volScalarField::Boundary& Ib = I_.boundaryFieldRef();
-    volScalarField::Boundary& mub = mu_.boundaryFieldRef();
-    forAll(mub, patchi)
+    // Boundary values: those of the wall cells.  A face value from the
+    // face pressure would vanish on a free surface at p = 0 and remove the
+    // normal viscous coupling of the surface cells, which lets a spurious
+    // normal velocity grow under a capped layer
+    forAll(mu_.boundaryField(), patchi)
     {
-        calc
-        (
-            gammaDot.boundaryField()[patchi],
-            ps.boundaryField()[patchi],
-            d.boundaryField()[patchi],
-            rhos.boundaryField()[patchi],
-            Ib[patchi],
-            mub[patchi]
-        );
+        if (!mu_.boundaryField()[patchi].coupled())
+        {
+            mu_.boundaryFieldRef()[patchi] =
+                mu_.boundaryField()[patchi].patchInternalField();
+            I_.boundaryFieldRef()[patchi] =
+                I_.boundaryField()[patchi].patchInternalField();
+        }
     }
+    mu_.correctBoundaryConditions();
+    I_.correctBoundaryConditions();
 }
 
 
