@@ -149,3 +149,25 @@ def test_species_field_missing(case_dir):
     case = periodic_slice(case_dir, n=20, steps=4)
     (case.root / "0" / "f.coarse").unlink()
     fails_cleanly(case, "granularProperties", "species", "f.coarse")
+
+
+MUI = "model constant; constantCoeffs { mu 1; }"
+
+
+@pytest.mark.parametrize(
+    "coeffs,key",
+    [
+        ("mus 0.6; mu2 0.5;", "mu2"),              # mu2 must exceed mus
+        ("I0 0;", "I0"),
+        ("muMax -1;", "muMax"),
+        ("fDense 0.9;", "fDense"),                 # above fMax
+        ("regularisation smooth;", "regularisation"),
+    ],
+    ids=["mu2_below_mus", "I0_zero", "muMax_negative", "fDense_above_fMax",
+         "unknown_regularisation"],
+)
+def test_bad_mu_i_coefficient(restarted_case, coeffs, key):
+    text = props().replace(MUI, f"model muI; muICoeffs {{ {coeffs} }}")
+    assert "model muI" in text
+    set_props(restarted_case, text)
+    fails_cleanly(restarted_case, "granularProperties", "muICoeffs", key)
