@@ -68,7 +68,7 @@ def test_layer_rests_below_wall_friction(case_dir, theta):
     creep = source * layer.h ** 2 / (2 * law.mu_max)
     print(f"{theta} deg: max u {u[:, 0].max():.4e} m/s, cap creep {creep:.4e}")
     # the wall sticks and the layer only creeps as a film of viscosity muMax
-    assert u[:, 0].max() <= creep * 1.001
+    assert u[:, 0].max() <= creep * 1.001     # measured: equal to 1e-4
     assert u[:, 0].max() >= creep * 0.99
     assert np.abs(u[:, 2]).max() < 1e-12
 
@@ -81,11 +81,16 @@ def test_layer_slides_above_wall_friction(case_dir, theta):
     u1 = case.read_field("U", "0.2")[:, 0]
     u2 = case.read_field("U", "0.4")[:, 0]
     slope = (u2.mean() - u1.mean()) / 0.2
-    shear = (u2.max() - u2.min()) / u2.mean()
+    # mu_w < mu_s: no internal yield, the sliding plug only creeps inside at
+    # the cap, under the stress mu_w rho_b g cos (h - z) of the wall traction
+    shear = u2.max() - u2.min()
+    creep = MU_W * layer.rho_b * G * math.cos(math.radians(theta)) \
+        * layer.h ** 2 / (2 * law.mu_max)
     print(f"{theta} deg: plug acceleration {slope:.5f} vs exact {a:.5f} "
-          f"({slope / a - 1:+.2e}), shear across the plug {shear:.1e}")
-    assert abs(slope / a - 1) < 2e-3
-    assert shear < 5e-3            # a plug: mu_w < mu_s, no internal yield
+          f"({slope / a - 1:+.2e}), shear across the plug {shear:.3e} "
+          f"(cap creep {creep:.3e})")
+    assert abs(slope / a - 1) < 1e-6      # measured 2e-11
+    assert shear <= creep
 
 
 def test_barker_gray_branch_is_continuous(case_dir):

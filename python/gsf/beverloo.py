@@ -40,7 +40,7 @@ class Run:
     diameter: float
     fill: float                 # fill height in the cylinder [m]
     cell_size: float = 0.0025
-    mu_max: float = 1000.0
+    mu_max: float = 100.0
     max_co: float = 0.25
 
     @property
@@ -143,23 +143,79 @@ def execute(run: Run, out: Path) -> dict[str, float]:
             "wall_s": wall}
 
 
+D_MEAN = 0.6 * 0.5e-3 + 0.4 * 1.0e-3     # volume-mean diameter of the mixture
+RHO_BULK = F_BED * RHO_S                  # 950 kg/m3
+
+
+def summarise(rows: list[dict[str, float]], out: Path) -> dict[str, float]:
+    """CSV of all runs, the log-log plot and the fitted exponent of the
+    diameter sweep (fill 6.3 cm, the default cap)."""
+    import json
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from gsf.rheology import beverloo
+
+    keys = ["D", "fill", "cell", "muMax", "W", "W_first", "W_second", "wall_s"]
+    lines = [",".join(keys + ["W_beverloo", "ratio"])]
+    for r in rows:
+        wb = float(beverloo(r["D"], D_MEAN, RHO_BULK))
+        lines.append(",".join(f"{r[k]:.6g}" for k in keys)
+                     + f",{wb:.6g},{r['W'] / wb:.4f}")
+    (out / "beverloo.csv").write_text("\n".join(lines) + "\n")
+
+    sweep = sorted((r for r in rows if abs(r["fill"] - 0.063) < 1e-9
+                    and r["muMax"] == Run.mu_max), key=lambda r: r["D"])
+    D = np.array([r["D"] for r in sweep])
+    W = np.array([r["W"] for r in sweep])
+    fit: dict[str, float] = {}
+    if len(sweep) >= 3:
+        n, lnc = np.polyfit(np.log(D - 1.5 * D_MEAN), np.log(W), 1)
+        n0, _ = np.polyfit(np.log(D), np.log(W), 1)
+        fit = {"exponent_D_minus_kd": float(n), "exponent_D": float(n0),
+               "C_fitted_at_n2.5": float(np.mean(W / (RHO_BULK * np.sqrt(9.81)
+                                                     * (D - 1.5 * D_MEAN) ** 2.5)))}
+        fig, ax = plt.subplots(figsize=(5.5, 4.2))
+        Dl = np.linspace(D.min() * 0.9, D.max() * 1.1, 50)
+        ax.loglog(Dl * 100, beverloo(Dl, D_MEAN, RHO_BULK), "k-",
+                  label="Beverloo, C 0.58, k 1.5")
+        ax.loglog(D * 100, W, "o", label="mu(I), no calibration")
+        ax.loglog(Dl * 100, np.exp(lnc) * (Dl - 1.5 * D_MEAN) ** n, "C0--",
+                  label=f"fit: exponent {n:.2f}")
+        ax.set_xlabel("orifice diameter D [cm]")
+        ax.set_ylabel("discharge rate W [kg/s]")
+        ax.set_title("Short hopper, 30 deg cone: discharge rate")
+        ax.legend(fontsize=8); ax.grid(True, which="both", alpha=0.3)
+        fig.tight_layout(); fig.savefig(out / "beverloo.png", dpi=110)
+    (out / "beverloo_fit.json").write_text(json.dumps(fit, indent=2) + "\n")
+    return fit
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("out", type=Path)
+    ap.add_argument("out", type=Path, help="output folder (CSV, PNG)")
+    ap.add_argument("--work", type=Path, default=None,
+                    help="case folder (default OUT/cases)")
     ap.add_argument("--diameters", type=float, nargs="+",
                     default=[0.015, 0.02, 0.025, 0.03, 0.04])
-    ap.add_argument("--fill", type=float, nargs="+", default=[0.063])
+    ap.add_argument("--fills", type=float, nargs="*", default=[0.0315, 0.126],
+                    help="extra fill heights for D = 2.5 cm")
+    ap.add_argument("--caps", type=float, nargs="*", default=[1000.0, 10000.0],
+                    help="extra viscosity caps for D = 2.5 cm")
     ap.add_argument("--cell-size", type=float, default=0.0025)
-    ap.add_argument("--mu-max", type=float, nargs="+", default=[1000.0])
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
-    runs = [Run(D, f, a.cell_size, mm) for D in a.diameters for f in a.fill
-            for mm in a.mu_max]
+    work = a.work or a.out / "cases"
+    work.mkdir(parents=True, exist_ok=True)
+    runs = [Run(D, 0.063, a.cell_size) for D in a.diameters]
+    runs += [Run(0.025, f, a.cell_size) for f in a.fills]
+    runs += [Run(0.025, 0.063, a.cell_size, mm) for mm in a.caps]
     with ThreadPoolExecutor(a.jobs) as pool:
-        rows = list(pool.map(lambda r: execute(r, a.out), runs))
+        rows = list(pool.map(lambda r: execute(r, work), runs))
     for r in rows:
         print(", ".join(f"{k} {v:.5g}" for k, v in r.items()))
+    print(summarise(rows, a.out))
 
 
 if __name__ == "__main__":

@@ -154,7 +154,7 @@ Foam::granularViscosityModels::muI::muI
     mu2_(readCoeff(coeffs_, "mu2", 0.643, mus_, true)),
     I0_(readCoeff(coeffs_, "I0", 0.279, 0, true)),
     muInf_(readCoeff(coeffs_, "muInf", 0, 0, false)),
-    muMax_(readCoeff(coeffs_, "muMax", 1000, 0, true)),
+    muMax_(readCoeff(coeffs_, "muMax", 100, 0, true)),
     barkerGray_(false),
     alpha_(readCoeff(coeffs_, "alpha", 1.9, 0, true)),
     I1_(0),

@@ -56,7 +56,7 @@ Usage
             mus         0.382;      // tan(20.9 deg)
             mu2         0.643;      // tan(32.76 deg)
             I0          0.279;
-            muMax       1000;       // [Pa s] cap for vanishing shear rate
+            muMax       100;        // [Pa s] cap for vanishing shear rate
             // optional
             muInf       0;          // high-I growth (Barker & Gray: 0.05)
             regularisation none;    // none | BarkerGray
