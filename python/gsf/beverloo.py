@@ -8,9 +8,14 @@ bulk flow alone).  The discharge rate W is the slope of the hopper's mass
 against time while the free surface is still in the cylinder, between 10 %
 discharged and the moment the surface reaches the cone (or 60 %).
 
+Also run: the fill-height and cap variations at D = 2.5 cm, the calibrated
+constant viscosity at the same fills, and the diameter sweep at twice and
+(for --fine-check) half the cell size.  Writes beverloo.csv, beverloo.png,
+fillHeight.png and beverloo_fit.json to OUTDIR.
+
 Usage:
-    /usr/bin/python3 -m gsf.beverloo OUTDIR [--diameters 0.015 0.02 ...]
-        [--cell-size 0.0025] [--fill 0.063] [--mu-max 1000] [--jobs 2]
+    /usr/bin/python3 -m gsf.beverloo OUTDIR [--work DIR] [--reuse]
+        [--diameters 0.015 0.02 0.025 0.03 0.04] [--cell-size 0.0025]
 """
 from __future__ import annotations
 
@@ -42,11 +47,14 @@ class Run:
     cell_size: float = 0.0025
     mu_max: float = 100.0
     max_co: float = 0.25
+    mu_constant: float = 0.0     # > 0: the paper's constant viscosity instead
 
     @property
     def name(self) -> str:
+        visc = (f"mu{self.mu_constant:g}" if self.mu_constant > 0
+                else f"cap{self.mu_max:g}")
         return (f"D{self.diameter * 1e3:.0f}mm_fill{self.fill * 1e3:.0f}mm_"
-                f"dx{self.cell_size * 1e4:.0f}_cap{self.mu_max:g}")
+                f"dx{self.cell_size * 1e4:.0f}_{visc}")
 
 
 def _set(text: str, key: str, value: str) -> str:
@@ -79,9 +87,11 @@ def prepare(run: Run, root: Path) -> Case:
     case.run("setFields")
     gp = root / "constant" / "granularProperties"
     t = gp.read_text()
-    t = re.sub(r"granularViscosity\s*\{.*?\n\}", "granularViscosity\n{\n"
-               f"    model muI;\n    muICoeffs {{ muMax {run.mu_max:g}; }}\n}}",
-               t, flags=re.S)
+    visc = (f"model constant;\n    constantCoeffs {{ mu {run.mu_constant:g}; }}"
+            if run.mu_constant > 0 else
+            f"model muI;\n    muICoeffs {{ muMax {run.mu_max:g}; }}")
+    t = re.sub(r"granularViscosity\s*\{.*?\n\}",
+               f"granularViscosity\n{{\n    {visc}\n}}", t, flags=re.S)
     t = re.sub(r"segregationFlux\s*\{.*?\n\}", "segregationFlux { model none; }",
                t, flags=re.S)
     gp.write_text(t)
@@ -124,11 +134,18 @@ def discharge_rate(case: Case, run: Run) -> tuple[float, np.ndarray, np.ndarray]
     return W, t["time"], m
 
 
-def execute(run: Run, out: Path) -> dict[str, float]:
-    case = prepare(run, out / run.name)
-    t0 = time.time()
-    case.run("granularSegregationFoam", timeout=7200)
-    wall = time.time() - t0
+def execute(run: Run, out: Path, reuse: bool = False) -> dict[str, float]:
+    """Run one case (reuse: analyse an earlier complete run of it again)."""
+    root = out / run.name
+    stamp = root / "wallTime"
+    if reuse and stamp.exists():
+        case, wall = Case(root), float(stamp.read_text())
+    else:
+        case = prepare(run, root)
+        t0 = time.time()
+        case.run("granularSegregationFoam", timeout=7200)
+        wall = time.time() - t0
+        stamp.write_text(f"{wall:.3f}\n")
     W, tt, m = discharge_rate(case, run)
     # steadiness: rate in the first and second half of the cylinder phase
     frac = 1 - m / m[0]
@@ -139,7 +156,7 @@ def execute(run: Run, out: Path) -> dict[str, float]:
     np.savetxt(out / f"{run.name}.csv", np.c_[tt, m], delimiter=",",
                header="time_s,mass_kg", comments="")
     return {"D": run.diameter, "fill": run.fill, "cell": run.cell_size,
-            "muMax": run.mu_max, "W": W, "W_first": w1, "W_second": w2,
+            "muMax": run.mu_max, "muConstant": run.mu_constant, "W": W, "W_first": w1, "W_second": w2,
             "wall_s": wall}
 
 
@@ -147,7 +164,23 @@ D_MEAN = 0.6 * 0.5e-3 + 0.4 * 1.0e-3     # volume-mean diameter of the mixture
 RHO_BULK = F_BED * RHO_S                  # 950 kg/m3
 
 
-def summarise(rows: list[dict[str, float]], out: Path) -> dict[str, float]:
+def rate_history(csv: Path, window: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
+    """Discharge rate over windows of `window` seconds against the
+    discharged fraction, from a run's time/mass CSV."""
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    t, m = data[:, 0], data[:, 1]
+    edges = np.arange(t[0], t[-1], window)
+    x, w = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        s = (t >= a) & (t < b)
+        if s.sum() > 2:
+            w.append(-np.polyfit(t[s], m[s], 1)[0])
+            x.append(1 - m[s].mean() / m[0])
+    return np.array(x), np.array(w)
+
+
+def summarise(rows: list[dict[str, float]], out: Path,
+              work: Path | None = None) -> dict[str, float]:
     """CSV of all runs, the log-log plot and the fitted exponent of the
     diameter sweep (fill 6.3 cm, the default cap)."""
     import json
@@ -156,7 +189,7 @@ def summarise(rows: list[dict[str, float]], out: Path) -> dict[str, float]:
     import matplotlib.pyplot as plt
     from gsf.rheology import beverloo
 
-    keys = ["D", "fill", "cell", "muMax", "W", "W_first", "W_second", "wall_s"]
+    keys = ["D", "fill", "cell", "muMax", "muConstant", "W", "W_first", "W_second", "wall_s"]
     lines = [",".join(keys + ["W_beverloo", "ratio"])]
     for r in rows:
         wb = float(beverloo(r["D"], D_MEAN, RHO_BULK))
@@ -165,7 +198,8 @@ def summarise(rows: list[dict[str, float]], out: Path) -> dict[str, float]:
     (out / "beverloo.csv").write_text("\n".join(lines) + "\n")
 
     sweep = sorted((r for r in rows if abs(r["fill"] - 0.063) < 1e-9
-                    and r["muMax"] == Run.mu_max), key=lambda r: r["D"])
+                    and r["muMax"] == Run.mu_max and r["muConstant"] == 0
+                    and r["cell"] == rows[0]["cell"]), key=lambda r: r["D"])
     D = np.array([r["D"] for r in sweep])
     W = np.array([r["W"] for r in sweep])
     fit: dict[str, float] = {}
@@ -187,6 +221,25 @@ def summarise(rows: list[dict[str, float]], out: Path) -> dict[str, float]:
         ax.set_title("Short hopper, 30 deg cone: discharge rate")
         ax.legend(fontsize=8); ax.grid(True, which="both", alpha=0.3)
         fig.tight_layout(); fig.savefig(out / "beverloo.png", dpi=110)
+    if work is not None:
+        # head independence: rate against discharged fraction, three fills
+        fig, ax = plt.subplots(figsize=(5.5, 4.2))
+        for r in rows:
+            if abs(r["D"] - 0.025) > 1e-9 or r["cell"] != rows[0]["cell"] \
+                    or r["muMax"] != Run.mu_max:
+                continue
+            run = Run(r["D"], r["fill"], r["cell"], r["muMax"],
+                      mu_constant=r["muConstant"])
+            x, w = rate_history(work / f"{run.name}.csv")
+            lab = (f"mu {r['muConstant']:g} Pa s" if r["muConstant"] > 0
+                   else "mu(I)") + f", fill {r['fill'] * 100:.3g} cm"
+            ax.plot(x, w, "o-" if r["muConstant"] == 0 else "s--", ms=3,
+                    label=lab)
+        ax.set_xlabel("discharged fraction [-]")
+        ax.set_ylabel("discharge rate W [kg/s]")
+        ax.set_title("D = 2.5 cm: rate against fill height")
+        ax.legend(fontsize=7); ax.grid(alpha=0.3)
+        fig.tight_layout(); fig.savefig(out / "fillHeight.png", dpi=110)
     (out / "beverloo_fit.json").write_text(json.dumps(fit, indent=2) + "\n")
     return fit
 
@@ -202,8 +255,17 @@ def main() -> None:
                     help="extra fill heights for D = 2.5 cm")
     ap.add_argument("--caps", type=float, nargs="*", default=[1000.0, 10000.0],
                     help="extra viscosity caps for D = 2.5 cm")
+    ap.add_argument("--constant-mu", type=float, default=16.0,
+                    help="the calibrated constant viscosity, run at the three "
+                    "fill heights for comparison (0: skip)")
+    ap.add_argument("--coarse-check", type=float, default=0.005,
+                    help="cell size of a second diameter sweep (0: skip)")
+    ap.add_argument("--fine-check", type=float, nargs="*", default=[0.02],
+                    help="diameters also run at half the cell size (slow)")
     ap.add_argument("--cell-size", type=float, default=0.0025)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--reuse", action="store_true",
+                    help="analyse complete runs found in the work folder again")
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     work = a.work or a.out / "cases"
@@ -211,11 +273,17 @@ def main() -> None:
     runs = [Run(D, 0.063, a.cell_size) for D in a.diameters]
     runs += [Run(0.025, f, a.cell_size) for f in a.fills]
     runs += [Run(0.025, 0.063, a.cell_size, mm) for mm in a.caps]
+    if a.constant_mu > 0:
+        runs += [Run(0.025, f, a.cell_size, mu_constant=a.constant_mu)
+                 for f in [0.063] + list(a.fills)]
+    if a.coarse_check > 0:
+        runs += [Run(D, 0.063, a.coarse_check) for D in a.diameters]
+    runs += [Run(D, 0.063, a.cell_size / 2) for D in a.fine_check]
     with ThreadPoolExecutor(a.jobs) as pool:
-        rows = list(pool.map(lambda r: execute(r, work), runs))
+        rows = list(pool.map(lambda r: execute(r, work, a.reuse), runs))
     for r in rows:
         print(", ".join(f"{k} {v:.5g}" for k, v in r.items()))
-    print(summarise(rows, a.out))
+    print(summarise(rows, a.out, work))
 
 
 if __name__ == "__main__":
