@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gsf.foamcase import PROJECT, Case, read_table
+from gsf.foamcase import PROJECT, Case, copy_inputs, read_table
 from gsf.hopper import Hopper
 
 TUTORIAL = PROJECT / "tutorials" / "shortHopper6040"
@@ -66,10 +66,7 @@ def _set(text: str, key: str, value: str) -> str:
 
 def prepare(run: Run, root: Path) -> Case:
     """Copy the tutorial and change geometry, fill, rheology and output."""
-    if root.exists():
-        shutil.rmtree(root)
-    shutil.copytree(TUTORIAL, root)
-    case = Case(root)
+    case = copy_inputs(TUTORIAL, root)
     h = Hopper(orifice_diameter=run.diameter,
                cylinder_height=run.fill + HEADSPACE)
     subprocess.run(
@@ -119,10 +116,14 @@ def cone_fraction(run: Run) -> float:
     return cone / (cone + math.pi * R * R * run.fill)
 
 
+def discharge_table(case: Case) -> dict[str, np.ndarray]:
+    path = next((case.root / "postProcessing").glob("*/0/granularDischarge.dat"))
+    return read_table(path)
+
+
 def discharge_rate(case: Case, run: Run) -> tuple[float, np.ndarray, np.ndarray]:
     """W [kg/s] of the full 360 degree hopper, and the time series."""
-    path = next((case.root / "postProcessing").glob("*/0/granularDischarge.dat"))
-    t = read_table(path)
+    t = discharge_table(case)
     scale = 360.0 / Hopper().slice_angle
     m = (t["mass.fines"] + t["mass.coarse"]) * scale
     frac = 1 - m / m[0]
@@ -155,9 +156,14 @@ def execute(run: Run, out: Path, reuse: bool = False) -> dict[str, float]:
     w2 = -np.polyfit(tt[(frac >= mid) & (frac <= end)], m[(frac >= mid) & (frac <= end)], 1)[0]
     np.savetxt(out / f"{run.name}.csv", np.c_[tt, m], delimiter=",",
                header="time_s,mass_kg", comments="")
+    # share of the inventory that left through another patch than the
+    # orifice (the open top): a burst, the run does not count
+    tab = discharge_table(case)
+    out_top = float(tab["outOther"][-1]
+                    / (tab["mass.fines"][0] + tab["mass.coarse"][0]))
     return {"D": run.diameter, "fill": run.fill, "cell": run.cell_size,
             "muMax": run.mu_max, "muConstant": run.mu_constant, "W": W, "W_first": w1, "W_second": w2,
-            "wall_s": wall}
+            "wall_s": wall, "outTop": out_top}
 
 
 D_MEAN = 0.6 * 0.5e-3 + 0.4 * 1.0e-3     # volume-mean diameter of the mixture
@@ -189,7 +195,8 @@ def summarise(rows: list[dict[str, float]], out: Path,
     import matplotlib.pyplot as plt
     from gsf.rheology import beverloo
 
-    keys = ["D", "fill", "cell", "muMax", "muConstant", "W", "W_first", "W_second", "wall_s"]
+    keys = ["D", "fill", "cell", "muMax", "muConstant", "W", "W_first",
+            "W_second", "wall_s", "outTop"]
     lines = [",".join(keys + ["W_beverloo", "ratio"])]
     for r in rows:
         wb = float(beverloo(r["D"], D_MEAN, RHO_BULK))
@@ -197,30 +204,42 @@ def summarise(rows: list[dict[str, float]], out: Path,
                      + f",{wb:.6g},{r['W'] / wb:.4f}")
     (out / "beverloo.csv").write_text("\n".join(lines) + "\n")
 
-    sweep = sorted((r for r in rows if abs(r["fill"] - 0.063) < 1e-9
-                    and r["muMax"] == Run.mu_max and r["muConstant"] == 0
-                    and r["cell"] == rows[0]["cell"]), key=lambda r: r["D"])
-    D = np.array([r["D"] for r in sweep])
-    W = np.array([r["W"] for r in sweep])
+    def sweep(cell: float) -> list[dict[str, float]]:
+        return sorted((r for r in rows if abs(r["fill"] - 0.063) < 1e-9
+                       and r["muMax"] == Run.mu_max and r["muConstant"] == 0
+                       and abs(r["cell"] - cell) < 1e-12
+                       and r["outTop"] < 1e-6),
+                      key=lambda r: r["D"])
+
+    cells = sorted({r["cell"] for r in rows})
+    main_cell = rows[0]["cell"]
     fit: dict[str, float] = {}
-    if len(sweep) >= 3:
-        n, lnc = np.polyfit(np.log(D - 1.5 * D_MEAN), np.log(W), 1)
-        n0, _ = np.polyfit(np.log(D), np.log(W), 1)
-        fit = {"exponent_D_minus_kd": float(n), "exponent_D": float(n0),
-               "C_fitted_at_n2.5": float(np.mean(W / (RHO_BULK * np.sqrt(9.81)
-                                                     * (D - 1.5 * D_MEAN) ** 2.5)))}
-        fig, ax = plt.subplots(figsize=(5.5, 4.2))
-        Dl = np.linspace(D.min() * 0.9, D.max() * 1.1, 50)
-        ax.loglog(Dl * 100, beverloo(Dl, D_MEAN, RHO_BULK), "k-",
-                  label="Beverloo, C 0.58, k 1.5")
-        ax.loglog(D * 100, W, "o", label="mu(I), no calibration")
-        ax.loglog(Dl * 100, np.exp(lnc) * (Dl - 1.5 * D_MEAN) ** n, "C0--",
-                  label=f"fit: exponent {n:.2f}")
-        ax.set_xlabel("orifice diameter D [cm]")
-        ax.set_ylabel("discharge rate W [kg/s]")
-        ax.set_title("Short hopper, 30 deg cone: discharge rate")
-        ax.legend(fontsize=8); ax.grid(True, which="both", alpha=0.3)
-        fig.tight_layout(); fig.savefig(out / "beverloo.png", dpi=110)
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    Dall = np.array([r["D"] for r in rows])
+    Dl = np.linspace(Dall.min() * 0.9, Dall.max() * 1.1, 50)
+    ax.loglog(Dl * 100, beverloo(Dl, D_MEAN, RHO_BULK), "k-",
+              label="Beverloo, C 0.58, k 1.5")
+    for cell, mark in zip(cells, ("^", "o", "s", "v")):
+        s = sweep(cell)
+        if not s:
+            continue
+        D = np.array([r["D"] for r in s])
+        W = np.array([r["W"] for r in s])
+        lab = f"mu(I), {cell * 1e3:g} mm cells"
+        if len(s) >= 3:
+            n, lnc = np.polyfit(np.log(D - 1.5 * D_MEAN), np.log(W), 1)
+            fit[f"exponent_D_minus_kd_{cell * 1e3:g}mm"] = float(n)
+            fit[f"diameters_{cell * 1e3:g}mm"] = [float(x) for x in D]
+            lab += f": exponent {n:.2f}"
+            if cell == main_cell:
+                n0, _ = np.polyfit(np.log(D), np.log(W), 1)
+                fit["exponent_D"] = float(n0)
+        ax.loglog(D * 100, W, mark, label=lab)
+    ax.set_xlabel("orifice diameter D [cm]")
+    ax.set_ylabel("discharge rate W [kg/s]")
+    ax.set_title("Short hopper, 30 deg cone: discharge rate")
+    ax.legend(fontsize=7); ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout(); fig.savefig(out / "beverloo.png", dpi=110)
     if work is not None:
         # head independence: rate against discharged fraction, three fills
         fig, ax = plt.subplots(figsize=(5.5, 4.2))
@@ -260,7 +279,8 @@ def main() -> None:
                     "fill heights for comparison (0: skip)")
     ap.add_argument("--coarse-check", type=float, default=0.005,
                     help="cell size of a second diameter sweep (0: skip)")
-    ap.add_argument("--fine-check", type=float, nargs="*", default=[0.02],
+    ap.add_argument("--fine-check", type=float, nargs="*",
+                    default=[0.02, 0.025, 0.03],
                     help="diameters also run at half the cell size (slow)")
     ap.add_argument("--cell-size", type=float, default=0.0025)
     ap.add_argument("--jobs", type=int, default=2)

@@ -263,6 +263,29 @@ def block_mesh_box(
     case.run("blockMesh")
 
 
+def copy_inputs(src: Path, dst: Path) -> Case:
+    """Copy a case's inputs only: no time directories, logs, processor
+    directories, postProcessing or mesh (a tutorial that was run stays
+    usable as a template)."""
+    def ignore(folder: str, names: list[str]) -> set[str]:
+        skip = set()
+        for n in names:
+            try:
+                float(n)
+                skip.add(n)
+                continue
+            except ValueError:
+                pass
+            if n.startswith(("log.", "processor")) or n in ("postProcessing", "polyMesh"):
+                skip.add(n)
+        return skip
+
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(src, dst, ignore=ignore)
+    return Case(dst)
+
+
 def copy_case(src: Path, dst: Path) -> Case:
     if dst.exists():
         shutil.rmtree(dst)

@@ -14,14 +14,13 @@ from __future__ import annotations
 
 import argparse
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
 
 from gsf import paper2002
 from gsf.discharge import find_table
-from gsf.foamcase import PROJECT, foam_env, read_table
+from gsf.foamcase import PROJECT, copy_inputs, foam_env, read_table
 
 TUTORIAL = PROJECT / "tutorials" / "shortHopper6040"
 MUI = """granularViscosity
@@ -32,9 +31,7 @@ MUI = """granularViscosity
 
 
 def prepare(dst: Path, mu_i: bool) -> None:
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(TUTORIAL, dst)
+    copy_inputs(TUTORIAL, dst)
     if mu_i:
         gp = dst / "constant" / "granularProperties"
         gp.write_text(re.sub(r"granularViscosity\s*\{.*?\n\}", MUI,

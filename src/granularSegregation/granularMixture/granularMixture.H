@@ -13,12 +13,15 @@ Description
     pseudo-viscosity:
     \f[
         \rho_b = \sum_i f_i \rho_i + (1 - f) \rho_{air}, \qquad
-        \mu_b = f \mu_{gran} + (1 - f) \mu_{air}
+        \mu_b = w \mu_{gran} + (1 - f) \mu_{air}
     \f]
     The density is the paper's eq. (1a) generalised to one solids density per
     species: with all \f$\rho_i\f$ equal it is eq. (1a) exactly, otherwise
     \f$\rho_{gran} = \sum_i f_i\rho_i/f\f$.  The viscosity is eq. (1b), with
-    \f$\mu_{gran}\f$ from the selected granularViscosityModel.
+    \f$\mu_{gran}\f$ and its weight w from the selected
+    granularViscosityModel (w = f for the paper's constant model, eq. 1b
+    exactly; min(f/f_dense, 1) for mu(I), whose stress is that of the whole
+    bulk).
 
 Usage
     \verbatim
