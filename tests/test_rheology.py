@@ -8,6 +8,9 @@
   viscosity cap allows, rho_b g sin h^2 / (2 muMax), exactly a Newtonian
   film of viscosity muMax) and slides as a plug at g (sin - mu_w cos) above.
 * The Barker-Gray branch joins the Jop law with a continuous value and slope.
+* Plane Couette flow of a binary mixture: each cell's inertial number and
+  viscosity are the formula's, with the volume-mean diameter and solids
+  density, and the cap where p/gamma_dot is large.
 
 Bounds are set from the measured errors (validation/rheology/report.md).
 """
@@ -113,3 +116,80 @@ def test_barker_gray_branch_is_continuous(case_dir):
     assert abs(d_low / d_jop - 1) < 1e-4
     # below I_1 the regularised friction is lower and vanishes with I
     assert low(0.1 * I1) < law.mu_jop(0.1 * I1)
+
+
+# -- the muI viscosity itself, in plane Couette flow ---------------------------
+
+SPECIES = {"fines": (5e-4, 2100.0), "coarse": (1e-3, 2500.0)}
+
+
+def couette_mu_i(root, p0: float, fines: float, coarse: float, mu_max: float):
+    """Plane Couette flow (lid 0.1 m/s over 1 cm, no gravity, bulk pressure
+    p0) of a binary mixture with the muI model: the shear rate is uniform,
+    so each cell's I and eta can be checked against the formula."""
+    from gsf import templates as T
+    from gsf.foamcase import block_mesh_box
+    case = Case(root)
+    case.write("system/controlDict", T.control_dict(0.5, 1e-3))
+    case.write("system/fvSchemes", T.fv_schemes())
+    fvs = T.fv_solution(n_correctors=2, momentum_predictor=True)
+    fvs = fvs.replace("pRefValue       0;", f"pRefValue       {p0};")
+    fvs = fvs.replace("solver          smoothSolver;\n        smoother        symGaussSeidel;",
+                      "solver          PBiCGStab;\n        preconditioner  DILU;")
+    case.write("system/fvSolution", fvs)
+    case.write("constant/g", T.gravity((0.0, 0.0, 0.0)),
+               cls="uniformDimensionedVectorField")
+    law = MuI(mu_max=mu_max)
+    case.write("constant/granularProperties", T.granular_properties(
+        SPECIES, viscosity=law.dictionary("    writeFields true;\n")))
+    patches = """    left  { type cyclic; neighbourPatch right; faces (left); }
+    right { type cyclic; neighbourPatch left;  faces (right); }
+    lid   { type wall; faces (top); }
+    floor { type wall; faces (bottom); }
+    frontAndBack { type empty; faces (front back); }"""
+    block_mesh_box(case, (0.001, 0.001, 0.01), (1, 1, 20), patches)
+    cyc = "    left { type cyclic; }\n    right { type cyclic; }\n"
+    empty = "    frontAndBack { type empty; }"
+    for s, v in (("fines", fines), ("coarse", coarse)):
+        case.write_scalar_field(
+            f"f.{s}", v, cyc + "    lid { type zeroGradient; }\n"
+            "    floor { type zeroGradient; }\n" + empty)
+    case.write_vector_field(
+        "U", (0.0, 0.0, 0.0), cyc + "    lid { type fixedValue; value uniform (0.1 0 0); }\n"
+        "    floor { type noSlip; }\n" + empty)
+    case.write_scalar_field(
+        "p_rgh", p0, cyc + "    lid { type fixedFluxPressure; value uniform 0; }\n"
+        "    floor { type fixedFluxPressure; value uniform 0; }\n" + empty,
+        dims="[1 -1 -2 0 0 0 0]")
+    case.run("granularSegregationFoam")
+    return case, law
+
+
+@pytest.mark.parametrize(
+    "p0,fines,coarse,capped",
+    [(100.0, 0.3, 0.2, False), (300.0, 0.1, 0.0, False), (1e5, 0.3, 0.2, True)],
+    ids=["binary", "fines_only", "capped"],
+)
+def test_mu_i_viscosity_in_couette_flow(case_dir, p0, fines, coarse, capped):
+    case, law = couette_mu_i(case_dir, p0, fines, coarse, mu_max=100.0)
+    f = fines + coarse
+    d = (fines * 5e-4 + coarse * 1e-3) / f
+    rho_s = (fines * 2100.0 + coarse * 2500.0) / f
+    U = case.read_field("U")[:, 0]
+    z = case.cell_centres()[:, 2]
+    p = case.read_field("p")
+    # cell shear rates as the solver's Gauss linear gradient (uniform cells)
+    gd = np.gradient(U, z)[2:-2]
+    I_exact = gd * d / np.sqrt(p[2:-2] / rho_s)
+    eta_exact = np.minimum(law.mu_jop(I_exact) * p[2:-2] / gd, law.mu_max)
+    I = case.read_field("granularViscosity:I")[2:-2]
+    eta = case.read_field("granularViscosity:mu")[2:-2]
+    print(f"p0 {p0}: shear rate {gd.mean():.4f} 1/s, I {I.mean():.5g} "
+          f"(exact {I_exact.mean():.5g}), eta {eta.mean():.5g} "
+          f"(exact {eta_exact.mean():.5g}), worst {np.abs(eta / eta_exact - 1).max():.1e}")
+    # measured: 4e-6 (eta comes from the velocity of the previous solve)
+    assert np.allclose(I, I_exact, rtol=2e-5)
+    assert np.allclose(eta, eta_exact, rtol=2e-5)
+    assert np.all(eta_exact == law.mu_max) == capped
+    # uniform stress: a linear profile from the no-slip floor to the lid
+    assert abs(gd.mean() * 0.01 - 0.1) / 0.1 < 0.02
