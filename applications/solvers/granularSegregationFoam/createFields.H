@@ -55,6 +55,13 @@ if (viscousStress != "paper" && viscousStress != "full")
         << nl << exit(FatalIOError);
 }
 
+// Where U and phi come from: the momentum solution (default), a frozen
+// field or an analytic profile (constant/granularProperties bulkFlow {})
+autoPtr<bulkFlowModel> bulkFlow
+(
+    bulkFlowModel::New(mixture.subOrEmptyDict("bulkFlow"), U, phi)
+);
+
 granularSpeciesTransport species(mixture, phi);
 const surfaceScalarField& rhoPhi = species.rhoPhi();
 

@@ -19,8 +19,9 @@ Description
     - One transport equation per species (eq. 2), with the drift flux of the
       runtime-selected segregationFlux model (eqs. 3, 4a-4c), solved bounded
       and conservative by granularSpeciesTransport.
-    - PIMPLE { frozenFlow yes; } transports the species in the initial
-      velocity and flux without solving the momentum equation.
+    - The bulk flow model (bulkFlow in granularProperties) can replace the
+      momentum solution by a frozen U/phi (read once) or an analytic
+      profile; PIMPLE { frozenFlow yes; } also keeps the initial flow.
 
     Each stage of a time step lives in its own file: speciesEqns.H (species
     transport and mixture update), UEqn.H (momentum predictor), pEqn.H
@@ -34,6 +35,7 @@ Description
 #include "granularMixture.H"
 #include "granularSpeciesTransport.H"
 #include "cachedReconstruct.H"
+#include "bulkFlowModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,6 +79,8 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        bulkFlow->correct();
+
         while (pimple.loop())
         {
             if (pimple.firstIter())
@@ -84,7 +88,7 @@ int main(int argc, char *argv[])
                 #include "speciesEqns.H"
             }
 
-            if (pimple.frozenFlow())
+            if (pimple.frozenFlow() || !bulkFlow->solvesMomentum())
             {
                 continue;
             }
