@@ -78,6 +78,7 @@ def hopper_wedge(
     wall: str = "type noSlip;",
     cylinder_height: float = 0.063,
     headspace: float = 0.016,
+    viscosity: str | None = None,
 ) -> Case:
     """The paper's short hopper as a 5 degree wedge, filled to the top of its
     cylinder, with an air headspace above (the mesh's cylinder is taller by
@@ -87,7 +88,7 @@ def hopper_wedge(
                  functions=T.discharge_function(["orifice"]),
                  write_interval=end_time, n_correctors=3, non_orth=0,
                  c_alpha=1.0)
-    write_granular(case, segregation=segregation, mu=mu)
+    write_granular(case, segregation=segregation, mu=mu, viscosity=viscosity)
     h = H.Hopper(cylinder_height=cylinder_height + headspace)
     fill = h.cone_height + cylinder_height
     nr, nzc, nzy = H.cells_for(h, cell_size)

@@ -3,16 +3,20 @@ through its orifice.  The granularDischarge function object's mass balance
 closes to 1e-6 (measured: 1e-15), the discharged fraction rises
 monotonically, and a uniform 60/40 mixture without segregation leaves with
 its own composition.  Wall friction (coulombWallFriction) and the open top
-(air entering) are part of the case.
+(air entering) are part of the case.  Run with the constant viscosity and
+with mu(I).
 """
 import numpy as np
+import pytest
 
 from builders import hopper_wedge
 
 
-def test_coarse_hopper_discharge(case_dir):
+@pytest.mark.parametrize("viscosity", [None, "model muI; muICoeffs { }"],
+                         ids=["constant", "muI"])
+def test_coarse_hopper_discharge(case_dir, viscosity):
     case = hopper_wedge(
-        case_dir, end_time=2.0, mu=3.0,
+        case_dir, end_time=2.0, mu=3.0, viscosity=viscosity,
         wall="type coulombWallFriction; muW 0.3; value uniform (0 0 0);",
     )
     case.run("granularSegregationFoam", timeout=120)
@@ -23,7 +27,9 @@ def test_coarse_hopper_discharge(case_dir):
     assert abs(d["time"][-1] - 2.0) < 1e-9
     assert np.abs(d["balanceError"]).max() < 1e-6
     assert np.all(np.diff(frac) >= -1e-14)
-    assert frac[-1] > 0.2
+    # mu(I) at these 8 mm cells is on the slow, under-resolved branch of
+    # validation/rheology (measured 2.9 % in 2 s, against 84 % for mu 3 Pa s)
+    assert frac[-1] > (0.2 if viscosity is None else 0.02)
     assert np.allclose(d["cum.fines"][frac > 0.01], 0.6, atol=1e-9)
     assert np.abs(d["outOther"]).max() < 1e-9 * d["mass.fines"][0]
     f = case.read_field("f.fines") + case.read_field("f.coarse")

@@ -43,12 +43,14 @@ def write_granular(
     species: Mapping[str, tuple[float, float]] = BINARY,
     g: Sequence[float] = (0.0, 0.0, -9.81),
     extra: str = "",
+    viscosity: str | None = None,
 ) -> None:
     case.write("constant/g", T.gravity(g), cls="uniformDimensionedVectorField")
     case.write(
         "constant/granularProperties",
         T.granular_properties(species, f_max=f_max, mu_gran=mu,
-                              segregation=segregation, extra=extra),
+                              segregation=segregation, extra=extra,
+                              viscosity=viscosity),
     )
 
 
