@@ -141,6 +141,38 @@ void Foam::granularViscosityModels::muI::calc
 }
 
 
+void Foam::granularViscosityModels::muI::updateMeans()
+{
+    // The species change once per time step (first outer corrector)
+    const label timeIndex = mixture_.mesh().time().timeIndex();
+    if (timeIndex == meansTimeIndex_)
+    {
+        return;
+    }
+    meansTimeIndex_ = timeIndex;
+
+    // Volume-weighted means; empty cells take the unweighted means (eps
+    // keeps the division finite)
+    const scalar eps = 1e-9;
+    const label nCells = mixture_.mesh().nCells();
+    scalarField sfd(nCells, Zero);
+    scalarField sfr(nCells, Zero);
+    scalar dSum = 0;
+    scalar rSum = 0;
+    forAll(mixture_.fs(), i)
+    {
+        const scalarField& fi = mixture_.fi(i).primitiveField();
+        sfd += fi*mixture_.d(i).value();
+        sfr += fi*mixture_.rhoSpecies(i).value();
+        dSum += mixture_.d(i).value();
+        rSum += mixture_.rhoSpecies(i).value();
+    }
+    const scalarField fe(mixture_.f().primitiveField() + mixture_.nSpecies()*eps);
+    dMean_ = (sfd + eps*dSum)/fe;
+    rhoMean_ = (sfr + eps*rSum)/fe;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::granularViscosityModels::muI::muI
@@ -190,7 +222,10 @@ Foam::granularViscosityModels::muI::muI
         ),
         mixture.mesh(),
         dimensionedScalar("muMax", dimDynamicViscosity, muMax_)
-    )
+    ),
+    dMean_(mixture.mesh().nCells(), Zero),
+    rhoMean_(mixture.mesh().nCells(), Zero),
+    meansTimeIndex_(-1)
 {
     if (fDense_ > mixture.fMax())
     {
@@ -279,39 +314,16 @@ void Foam::granularViscosityModels::muI::correct()
         Foam::sqrt(2.0)*mag(symm(fvc::grad(U)))
     );
 
-    const volScalarField ps
-    (
-        "ps",
-        max(p - dimensionedScalar("pRef", p.dimensions(), pRef_), p*0)
-    );
+    const scalarField ps(max(p.primitiveField() - pRef_, scalar(0)));
 
-    // Volume-weighted mean diameter and solids density; empty cells take the
-    // unweighted means (eps keeps the division finite)
-    const dimensionedScalar eps("eps", dimless, 1e-9);
-    dimensionedScalar dSum("dSum", dimLength, 0);
-    dimensionedScalar rSum("rSum", dimDensity, 0);
-    volScalarField sfd("sfd", mixture_.fi(0)*mixture_.d(0));
-    volScalarField sfr("sfr", mixture_.fi(0)*mixture_.rhoSpecies(0));
-    forAll(mixture_.fs(), i)
-    {
-        if (i > 0)
-        {
-            sfd += mixture_.fi(i)*mixture_.d(i);
-            sfr += mixture_.fi(i)*mixture_.rhoSpecies(i);
-        }
-        dSum += mixture_.d(i);
-        rSum += mixture_.rhoSpecies(i);
-    }
-    const volScalarField fe(mixture_.f() + mixture_.nSpecies()*eps);
-    const volScalarField d("d", (sfd + eps*dSum)/fe);
-    const volScalarField rhos("rhos", (sfr + eps*rSum)/fe);
+    updateMeans();
 
     calc
     (
         gammaDot.primitiveField(),
-        ps.primitiveField(),
-        d.primitiveField(),
-        rhos.primitiveField(),
+        ps,
+        dMean_,
+        rhoMean_,
         I_.primitiveFieldRef(),
         mu_.primitiveFieldRef()
     );

@@ -137,6 +137,12 @@ class muI
         //- Effective viscosity eta
         volScalarField mu_;
 
+        //- Volume-mean diameter and solids density of the cells, and the
+        //  time index they were computed at
+        scalarField dMean_;
+        scalarField rhoMean_;
+        label meansTimeIndex_;
+
 
     // Private Member Functions
 
@@ -148,6 +154,9 @@ class muI
 
         //- Solve for I_1 and A of the Barker-Gray branch
         void calcBarkerGray();
+
+        //- Update dMean_ and rhoMean_ once per time step
+        void updateMeans();
 
         //- eta and I from shear rate, granular pressure, diameter, density
         void calc
