@@ -121,18 +121,17 @@ def discharge_table(case: Case) -> dict[str, np.ndarray]:
     return read_table(path)
 
 
-def discharge_rate(case: Case, run: Run) -> tuple[float, np.ndarray, np.ndarray]:
-    """W [kg/s] of the full 360 degree hopper, and the time series."""
-    t = discharge_table(case)
-    scale = 360.0 / Hopper().slice_angle
-    m = (t["mass.fines"] + t["mass.coarse"]) * scale
+SCALE = 360.0 / Hopper().slice_angle      # wedge -> full hopper
+
+
+def rate(t: np.ndarray, m: np.ndarray, lo: float, hi: float) -> float:
+    """Discharge rate [kg/s]: slope of the mass m(t) between the discharged
+    fractions lo and hi."""
     frac = 1 - m / m[0]
-    end = min(0.6, 1 - cone_fraction(run))
-    sel = (frac >= 0.1) & (frac <= end)
+    sel = (frac >= lo) & (frac <= hi)
     if sel.sum() < 5:
-        raise RuntimeError(f"{case.root}: too few samples in the cylinder phase")
-    W = -np.polyfit(t["time"][sel], m[sel], 1)[0]
-    return W, t["time"], m
+        raise RuntimeError(f"too few samples between {lo} and {hi} discharged")
+    return -np.polyfit(t[sel], m[sel], 1)[0]
 
 
 def execute(run: Run, out: Path, reuse: bool = False) -> dict[str, float]:
@@ -147,18 +146,17 @@ def execute(run: Run, out: Path, reuse: bool = False) -> dict[str, float]:
         case.run("granularSegregationFoam", timeout=7200)
         wall = time.time() - t0
         stamp.write_text(f"{wall:.3f}\n")
-    W, tt, m = discharge_rate(case, run)
-    # steadiness: rate in the first and second half of the cylinder phase
-    frac = 1 - m / m[0]
+    tab = discharge_table(case)
+    tt = tab["time"]
+    m = (tab["mass.fines"] + tab["mass.coarse"]) * SCALE
+    # the cylinder phase, and its two halves for the steadiness
     end = min(0.6, 1 - cone_fraction(run))
     mid = 0.5 * (0.1 + end)
-    w1 = -np.polyfit(tt[(frac >= 0.1) & (frac <= mid)], m[(frac >= 0.1) & (frac <= mid)], 1)[0]
-    w2 = -np.polyfit(tt[(frac >= mid) & (frac <= end)], m[(frac >= mid) & (frac <= end)], 1)[0]
+    W, w1, w2 = rate(tt, m, 0.1, end), rate(tt, m, 0.1, mid), rate(tt, m, mid, end)
     np.savetxt(out / f"{run.name}.csv", np.c_[tt, m], delimiter=",",
                header="time_s,mass_kg", comments="")
     # share of the inventory that left through another patch than the
     # orifice (the open top): a burst, the run does not count
-    tab = discharge_table(case)
     out_top = float(tab["outOther"][-1]
                     / (tab["mass.fines"][0] + tab["mass.coarse"][0]))
     return {"D": run.diameter, "fill": run.fill, "cell": run.cell_size,

@@ -12,15 +12,9 @@ import argparse
 import math
 from pathlib import Path
 
-HEADER = """FoamFile
-{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    location    "system";
-    object      blockMeshDict;
-}
-"""
+from gsf.foamcase import HEADER as FOAM_HEADER
+
+HEADER = FOAM_HEADER.format(cls="dictionary", loc="system", obj="blockMeshDict")
 
 
 def block_mesh_dict(radius: float, n: int, depth: float | None = None) -> str:

@@ -18,15 +18,9 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-HEADER = """FoamFile
-{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    location    "system";
-    object      blockMeshDict;
-}
-"""
+from gsf.foamcase import HEADER as FOAM_HEADER
+
+HEADER = FOAM_HEADER.format(cls="dictionary", loc="system", obj="blockMeshDict")
 
 
 @dataclass

@@ -19,6 +19,7 @@ from pathlib import Path
 
 
 from gsf import paper2002
+from gsf.beverloo import SCALE
 from gsf.discharge import find_table
 from gsf.foamcase import PROJECT, copy_inputs, foam_env, read_table
 
@@ -68,7 +69,7 @@ def main() -> None:
     for label, path in cases.items():
         t = read_table(find_table(path))
         out_kg = (t["mass.fines"][0] + t["mass.coarse"][0]
-                  - t["mass.fines"] - t["mass.coarse"]) * 72.0
+                  - t["mass.fines"] - t["mass.coarse"]) * SCALE
         ax.plot(t["time"], out_kg, label=label)
         step = max(1, len(t["time"]) // 200)
         lines += [f"{label},{x:.5g},{y:.5g}" for x, y in
