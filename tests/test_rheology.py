@@ -132,10 +132,8 @@ def couette_mu_i(root, p0: float, fines: float, coarse: float, mu_max: float):
     case = Case(root)
     case.write("system/controlDict", T.control_dict(0.5, 1e-3))
     case.write("system/fvSchemes", T.fv_schemes())
-    fvs = T.fv_solution(n_correctors=2, momentum_predictor=True)
+    fvs = T.fv_solution(n_correctors=2, momentum_predictor=True, krylov_u=True)
     fvs = fvs.replace("pRefValue       0;", f"pRefValue       {p0};")
-    fvs = fvs.replace("solver          smoothSolver;\n        smoother        symGaussSeidel;",
-                      "solver          PBiCGStab;\n        preconditioner  DILU;")
     case.write("system/fvSolution", fvs)
     case.write("constant/g", T.gravity((0.0, 0.0, 0.0)),
                cls="uniformDimensionedVectorField")

@@ -108,7 +108,7 @@ class Layer:
 def inclined_layer(root: Path, layer: Layer, viscosity: str, base: str,
                    end_time: float, delta_t: float,
                    write_interval: float | None = None, n_outer: int = 1,
-                   n_correctors: int = 3, consistent: bool = False) -> Case:
+                   n_correctors: int = 3) -> Case:
     """Build the case: base is the U boundary text of the plane (noSlip for
     a rough plane, coulombWallFriction for a friction wall); the free surface
     at z = h is a slip wall at p = 0."""
@@ -117,12 +117,8 @@ def inclined_layer(root: Path, layer: Layer, viscosity: str, base: str,
     case.write("system/controlDict",
                T.control_dict(end_time, delta_t, write_interval=write_interval))
     case.write("system/fvSchemes", T.fv_schemes())
-    # a Krylov solver for U: Gauss-Seidel stalls at the viscous numbers of a
-    # capped (near-rigid) layer, mu dt/(rho dz^2) ~ 1e3
     fvs = T.fv_solution(n_correctors=n_correctors, n_outer=n_outer,
-                        momentum_predictor=True, consistent=consistent)
-    fvs = fvs.replace("solver          smoothSolver;\n        smoother        symGaussSeidel;",
-                      "solver          PBiCGStab;\n        preconditioner  DILU;")
+                        momentum_predictor=True, krylov_u=True)
     case.write("system/fvSolution", fvs)
     source = layer.rho_b * G * math.sin(t)
     case.write(

@@ -90,8 +90,13 @@ def fv_solution(
     c_alpha: float = 0.0,
     momentum_predictor: bool = False,
     f_compression: float = 0.45,
-    consistent: bool = False,
+    krylov_u: bool = False,
 ) -> str:
+    """krylov_u: PBiCGStab for U instead of Gauss-Seidel, which stalls at the
+    viscous numbers mu dt/(rho dx^2) ~ 1e3 of a capped mu(I) static zone."""
+    u_solver = ("solver          PBiCGStab;\n        preconditioner  DILU;"
+                if krylov_u else
+                "solver          smoothSolver;\n        smoother        symGaussSeidel;")
     return f"""solvers
 {{
     "f\\..*"
@@ -119,8 +124,7 @@ def fv_solution(
     }}
     "U.*"
     {{
-        solver          smoothSolver;
-        smoother        symGaussSeidel;
+        {u_solver}
         tolerance       1e-10;
         relTol          0;
     }}
@@ -133,7 +137,6 @@ PIMPLE
     nOuterCorrectors {n_outer};
     nCorrectors     {n_correctors};
     nNonOrthogonalCorrectors {non_orth};
-    consistent      {"yes" if consistent else "no"};
     pRefCell        0;
     pRefValue       0;
 }}

@@ -49,7 +49,7 @@ coulombWallFrictionFvPatchVectorField
             << exit(FatalIOError);
     }
 
-    // Wall velocity (a moving wall): zero by default
+    // A stationary wall, sticking until the first update
     refValue() = Zero;
     refGrad() = Zero;
     valueFraction() = symmTensor::I;
@@ -62,7 +62,6 @@ coulombWallFrictionFvPatchVectorField
     {
         fvPatchVectorField::operator=(Zero);
     }
-
 }
 
 
@@ -162,7 +161,6 @@ void Foam::coulombWallFrictionFvPatchVectorField::updateCoeffs()
                 rg[facei] = -(tauMax/mu)*Ut[facei]/magUt;
             }
         }
-        refValue() = Zero;
     }
 
     directionMixedFvPatchVectorField::updateCoeffs();
