@@ -23,6 +23,7 @@ def setup_system(
     max_co: float = 0.5,
     f_scheme: str = "Gauss vanLeer",
     write_interval: float | None = None,
+    drift_scheme: str | None = None,
     **solution,
 ) -> None:
     case.write(
@@ -31,7 +32,7 @@ def setup_system(
                        max_co=max_co, max_species_co=max_co,
                        write_interval=write_interval),
     )
-    case.write("system/fvSchemes", T.fv_schemes(f_scheme))
+    case.write("system/fvSchemes", T.fv_schemes(f_scheme, drift_scheme))
     case.write("system/fvSolution", T.fv_solution(frozen=frozen, **solution))
 
 

@@ -95,16 +95,21 @@ class Case:
         check: bool = True,
         timeout: float = 1200,
         mpi: bool = False,
+        case_flag: bool = True,
     ) -> subprocess.CompletedProcess:
         """Run an application in the case with the project's environment
-        (mpi: the command is an mpirun line; root is allowed to run it)."""
+        (mpi: the command is an mpirun line; root is allowed to run it;
+        case_flag False: a non-OpenFOAM tool, no -case argument); it runs
+        in the case folder, so stray outputs (e.g. polyDualMesh's .obj
+        files) land there."""
         name = log or f"log.{Path(cmd[0]).name}"
         env = dict(foam_env())
         if mpi:
             env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                        OMPI_MCA_rmaps_base_oversubscribe="1")
         proc = subprocess.run(
-            list(cmd) + ["-case", str(self.root)],
+            list(cmd) + (["-case", str(self.root.resolve())] if case_flag else []),
+            cwd=self.root,
             env=env,
             capture_output=True,
             text=True,

@@ -55,7 +55,11 @@ def discharge_function(patches: Sequence[str]) -> str:
 """
 
 
-def fv_schemes(f_scheme: str = "Gauss vanLeer") -> str:
+def fv_schemes(f_scheme: str = "Gauss vanLeer",
+               drift_scheme: str | None = None) -> str:
+    """drift_scheme: div(phiDrift,f), the face values of the drift flux
+    (absent: upwind)."""
+    drift = f"    div(phiDrift,f) {drift_scheme};\n" if drift_scheme else ""
     return f"""ddtSchemes {{ default Euler; }}
 gradSchemes {{ default Gauss linear; }}
 divSchemes
@@ -64,7 +68,7 @@ divSchemes
     div(rhoPhi,U)   Gauss linearUpwind grad(U);
     div(phi,f)      {f_scheme};
     div(phirb,f)    Gauss linear;
-}}
+{drift}}}
 // Balanced force: the face gradients of p_rgh and rho are discretised alike
 // (uncorrected), so a fluid at rest stays at rest on non-orthogonal meshes
 laplacianSchemes

@@ -64,6 +64,18 @@ int main(int argc, char *argv[])
         runTime.controlDict().getOrDefault<scalar>("maxSpeciesCo", maxCo)
     );
 
+    // Time step below which an adjustable run counts as diverged
+    const scalar minDeltaT
+    (
+        runTime.controlDict().getOrDefault<scalar>("minDeltaT", 1e-10)
+    );
+
+    // Species-fraction bounds violation that counts as a failure
+    const scalar boundsTolerance
+    (
+        runTime.controlDict().getOrDefault<scalar>("boundsTolerance", 1e-6)
+    );
+
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
@@ -100,6 +112,8 @@ int main(int argc, char *argv[])
                 #include "pEqn.H"
             }
         }
+
+        #include "checkFinite.H"
 
         runTime.write();
 

@@ -20,3 +20,16 @@ if (adjustTimeStep)
 
     Info<< "deltaT = " << runTime.deltaTValue() << endl;
 }
+
+// A collapsing time step means the flow diverged (e.g. material thrown at
+// ever higher speed): stop with a message rather than crawl
+if (adjustTimeStep && runTime.deltaTValue() < minDeltaT)
+{
+    FatalErrorInFunction
+        << "Time step " << runTime.deltaTValue() << " s fell below minDeltaT "
+        << minDeltaT << " s (system/controlDict) at time "
+        << runTime.timeName() << ": Courant number " << CoNum
+        << ", species Courant number " << species.CourantNumber()
+        << "; the flow diverged.  Nothing was written for this time." << nl
+        << exit(FatalError);
+}

@@ -9,6 +9,7 @@
 #include "upwind.H"
 #include "geometricOneField.H"
 #include "zeroField.H"
+#include "fvOptions.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -90,7 +91,9 @@ Foam::granularSpeciesTransport::granularSpeciesTransport
     ),
     sumPhiMax_(mesh_.nCells(), Zero),
     nAdvectLimited_(0),
-    nDriftLimited_(0)
+    nDriftLimited_(0),
+    subCycleWarned_(false),
+    present_(mixture.nSpecies(), true)
 {
     forAll(alphaPhis_, i)
     {
@@ -125,6 +128,58 @@ void Foam::granularSpeciesTransport::correctAir()
 }
 
 
+void Foam::granularSpeciesTransport::findPresent()
+{
+    const PtrList<volScalarField>& fs = mixture_.fs();
+    fv::options& fvOptions = fv::options::New(mesh_);
+
+    forAll(fs, i)
+    {
+        const volScalarField& fi = fs[i];
+        bool present =
+            gMax(mag(fi.primitiveField())()) > 0
+         || fvOptions.appliesToField(fi.name());
+
+        forAll(fi.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& fp = fi.boundaryField()[patchi];
+            if (fp.size() && max(mag(fp)) > 0)
+            {
+                present = true;
+            }
+        }
+
+        present_[i] = returnReduce(present, orOp<bool>());
+    }
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::granularSpeciesTransport::sourceRate(volScalarField& fi) const
+{
+    fv::options& fvOptions = fv::options::New(mesh_);
+
+    if (!fvOptions.appliesToField(fi.name()))
+    {
+        return tmp<scalarField>();
+    }
+
+    // The options' matrix on the right-hand side of df/dt + ... = S:
+    // S = (diag f - source)/V (fvOptions add no off-diagonal coefficients)
+    tmp<fvScalarMatrix> tS(fvOptions(fi));
+    const fvScalarMatrix& S = tS();
+
+    tmp<scalarField> trate(new scalarField(-S.source()));
+    if (S.hasDiag())
+    {
+        trate.ref() += S.diag()*fi.primitiveField();
+    }
+    trate.ref() /= mesh_.V();
+
+    return trate;
+}
+
+
 void Foam::granularSpeciesTransport::applyFluxes
 (
     const PtrList<surfaceScalarField>& F,
@@ -146,12 +201,38 @@ void Foam::granularSpeciesTransport::applyFluxes
 }
 
 
-void Foam::granularSpeciesTransport::advect()
+void Foam::granularSpeciesTransport::applySources
+(
+    const PtrList<scalarField>& sources,
+    const scalar deltaT
+)
+{
+    PtrList<volScalarField>& fs = mixture_.fs();
+    bool any = false;
+
+    forAll(fs, i)
+    {
+        if (sources.set(i))
+        {
+            fs[i].primitiveFieldRef() += deltaT*sources[i];
+            fs[i].correctBoundaryConditions();
+            any = true;
+        }
+    }
+
+    if (any)
+    {
+        mixture_.correctDensity();
+    }
+}
+
+
+void Foam::granularSpeciesTransport::advect(const scalar deltaT)
 {
     const label N = mixture_.nSpecies();
     PtrList<volScalarField>& fs = mixture_.fs();
     const scalar fMax = mixture_.fMax();
-    const scalar rDeltaT = 1.0/mesh_.time().deltaTValue();
+    const scalar rDeltaT = 1.0/deltaT;
 
     const dictionary& controls = mesh_.solverDict(fs[0].name());
     const scalar cAlpha = controls.getOrDefault<scalar>("cAlpha", 0);
@@ -166,9 +247,18 @@ void Foam::granularSpeciesTransport::advect()
         fs[i].correctBoundaryConditions();
     }
     mixture_.correctDensity();
+    findPresent();
 
     correctAir();
-    air_.oldTime();
+
+    // The state this (sub-)step starts from, for MULES and the upwind
+    // update: the old-time fields (equal to the current ones at the start
+    // of a time step; the start of the sub-cycle otherwise)
+    air_.oldTime().primitiveFieldRef() = air_.primitiveField();
+    forAll(fs, i)
+    {
+        fs[i].oldTime().primitiveFieldRef() = fs[i].primitiveField();
+    }
 
     const word fScheme("div(phi,f)");
     const word rScheme("div(phirb,f)");
@@ -181,10 +271,17 @@ void Foam::granularSpeciesTransport::advect()
         corrs.set
         (
             i,
-            new surfaceScalarField
+            present_[i]
+          ? new surfaceScalarField
             (
                 "phiCorr." + mixture_.names()[i],
                 fvc::flux(phi_, fs[i], fScheme)
+            )
+          : new surfaceScalarField
+            (
+                IOobject("phiCorr." + mixture_.names()[i], mesh_.time().timeName(), mesh_),
+                mesh_,
+                dimensionedScalar(phi_.dimensions(), Zero)
             )
         );
     }
@@ -243,6 +340,10 @@ void Foam::granularSpeciesTransport::advect()
 
         forAll(fs, i)
         {
+            if (!present_[i])
+            {
+                continue;
+            }
             tmp<surfaceScalarField> tc(fvc::flux(phirVoids, fs[i], rScheme));
             corrs[i] += tc();
             corrs[N] -= tc;
@@ -255,6 +356,10 @@ void Foam::granularSpeciesTransport::advect()
 
     forAll(fs, i)
     {
+        if (!present_[i])
+        {
+            continue;
+        }
         MULES::limit
         (
             rDeltaT, geometricOneField(), fs[i], phi_, corrs[i],
@@ -275,12 +380,18 @@ void Foam::granularSpeciesTransport::advect()
     // limitSum rescales it afterwards); limitDrift then guarantees f_i >= 0
     // and f <= fMax exactly, reducing a correction only where needed.
     const upwind<scalar> upwindPhi(mesh_, phi_);
-    const scalar deltaT = 1.0/rDeltaT;
 
     forAll(fs, i)
     {
         volScalarField& fi = fs[i];
         surfaceScalarField& alphaPhi = alphaPhis_[i];
+
+        if (!present_[i])
+        {
+            alphaPhi = dimensionedScalar(alphaPhi.dimensions(), Zero);
+            continue;
+        }
+
         alphaPhi = upwindPhi.flux(fi);
 
         fi.primitiveFieldRef() =
@@ -315,13 +426,24 @@ void Foam::granularSpeciesTransport::advect()
 }
 
 
-void Foam::granularSpeciesTransport::driftAndDiffuse()
+void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
 {
     const label N = mixture_.nSpecies();
     PtrList<volScalarField>& fs = mixture_.fs();
     segregationFlux& seg = mixture_.segregation();
-    const scalar deltaT = mesh_.time().deltaTValue();
     const dimensionedScalar rDeltaT("rDeltaT", inv(dimTime), 1.0/deltaT);
+
+    // Volumetric sources (fvOptions, e.g. a manufactured solution's):
+    // inside the implicit diffusion solve and added after the fluxes
+    PtrList<scalarField> sources(N);
+    forAll(fs, i)
+    {
+        tmp<scalarField> tS(sourceRate(fs[i]));
+        if (tS.valid())
+        {
+            sources.set(i, tS.ptr());
+        }
+    }
 
     bool any = false;
     forAll(fs, i)
@@ -334,12 +456,21 @@ void Foam::granularSpeciesTransport::driftAndDiffuse()
 
     if (!any)
     {
+        applySources(sources, deltaT);
         return;
     }
 
     seg.correct();
 
     const surfaceScalarField bed(mixture_.bedFaces());
+
+    // Face values of the drift flux: upwind (first order, the default) or
+    // the scheme div(phiDrift,f) if fvSchemes names one (e.g. a TVD
+    // limiter: second order where the field is smooth); limitDrift keeps
+    // either bounded
+    const word driftSchemeName("div(phiDrift,f)");
+    const bool driftScheme =
+        mesh_.schemesDict().subDict("divSchemes").found(driftSchemeName);
 
     PtrList<surfaceScalarField> F(N);
 
@@ -358,10 +489,18 @@ void Foam::granularSpeciesTransport::driftAndDiffuse()
             )
         );
 
+        if (!present_[i])
+        {
+            continue;
+        }
+
         if (seg.hasDrift(i))
         {
             const surfaceScalarField phiD(bed*seg.phiDrift(i));
-            F[i] = upwind<scalar>(mesh_, phiD).flux(fi);
+            F[i] =
+                driftScheme
+              ? fvc::flux(phiD, fi, driftSchemeName)
+              : upwind<scalar>(mesh_, phiD).flux(fi);
             addMagSum(phiD, sumPhiMax_);
         }
 
@@ -387,6 +526,11 @@ void Foam::granularSpeciesTransport::driftAndDiffuse()
               - fvc::div(F[i])
             );
 
+            if (sources.set(i))
+            {
+                fEqn.source() += sources[i]*mesh_.V();
+            }
+
             fEqn.solve();
 
             F[i] -= gamma*fvc::snGrad(fi)*mesh_.magSf();
@@ -405,6 +549,7 @@ void Foam::granularSpeciesTransport::driftAndDiffuse()
     nDriftLimited_ = limitDrift(mixture_, F, deltaT, nIter);
 
     applyFluxes(F, deltaT);
+    applySources(sources, deltaT);
 
     if (debug)
     {
@@ -766,13 +911,100 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 }
 
 
+Foam::label Foam::granularSpeciesTransport::nSubCycles
+(
+    const scalar deltaT
+) const
+{
+    const dictionary& controls = mesh_.solverDict(mixture_.fi(0).name());
+    const scalar maxSubCo = controls.getOrDefault<scalar>("maxSubCycleCo", 1);
+
+    if (!(maxSubCo > 0))
+    {
+        FatalIOErrorInFunction(controls)
+            << "Keyword 'maxSubCycleCo' in " << controls.name()
+            << " must be > 0, found " << maxSubCo << nl
+            << exit(FatalIOError);
+    }
+
+    // Courant number of the bulk flux and of the last step's drift
+    scalarField sumPhi(mesh_.nCells(), Zero);
+    addMagSum(phi_, sumPhi);
+
+    scalar Co = 0;
+    forAll(sumPhi, celli)
+    {
+        Co = max(Co, max(sumPhi[celli], sumPhiMax_[celli])/mesh_.V()[celli]);
+    }
+    Co = 0.5*returnReduce(Co, maxOp<scalar>())*deltaT;
+
+    return max(label(1), label(std::ceil(Co/maxSubCo - 1e-12)));
+}
+
+
 void Foam::granularSpeciesTransport::solve()
 {
+    const scalar deltaT = mesh_.time().deltaTValue();
+    const label nSub = nSubCycles(deltaT);
+
     sumPhiMax_ = 0;
     addMagSum(phi_, sumPhiMax_);
 
-    advect();
-    driftAndDiffuse();
+    if (nSub == 1)
+    {
+        advect(deltaT);
+        driftAndDiffuse(deltaT);
+    }
+    else
+    {
+        // Explicit transport is bounded for Courant numbers up to 1 only:
+        // sub-cycle, and say so
+        if (!subCycleWarned_)
+        {
+            WarningInFunction
+                << "Species Courant number above maxSubCycleCo at time "
+                << mesh_.time().timeName() << ": the species transport is"
+                << " sub-cycled (" << nSub << " sub-steps); reduce maxCo /"
+                << " deltaT for accuracy" << endl;
+            subCycleWarned_ = true;
+        }
+        Info<< "Species transport: " << nSub << " sub-cycles" << endl;
+
+        PtrList<volScalarField>& fs = mixture_.fs();
+        PtrList<scalarField> old0(fs.size());
+        PtrList<surfaceScalarField> sumPhis(fs.size());
+
+        forAll(fs, i)
+        {
+            old0.set(i, new scalarField(fs[i].oldTime().primitiveField()));
+        }
+
+        const scalar dtSub = deltaT/nSub;
+        for (label k = 0; k < nSub; ++k)
+        {
+            advect(dtSub);
+            driftAndDiffuse(dtSub);
+
+            forAll(fs, i)
+            {
+                if (k == 0)
+                {
+                    sumPhis.set(i, new surfaceScalarField(alphaPhis_[i]));
+                }
+                else
+                {
+                    sumPhis[i] += alphaPhis_[i];
+                }
+            }
+        }
+
+        // Step averages of the applied fluxes; the true old-time fields
+        forAll(fs, i)
+        {
+            alphaPhis_[i] = sumPhis[i]/scalar(nSub);
+            fs[i].oldTime().primitiveFieldRef() = old0[i];
+        }
+    }
 
     // Bulk mass flux consistent with the applied species fluxes: air carries
     // the rest of phi

@@ -23,8 +23,10 @@ Description
        f <= fMax exact, since MULES's iterated limiter is only approximately
        bounded (overshoots of 1e-7 were measured without it).
 
-    2. Drift and diffusion: the advective drift flux phiDrift_i f_i,upwind of
-       the segregationFlux model (shear-induced, percolation) and the
+    2. Drift and diffusion: the advective drift flux phiDrift_i f_i of the
+       segregationFlux model (shear-induced, percolation), with f_i upwind
+       or, if fvSchemes has an entry div(phiDrift,f), interpolated by that
+       scheme (a TVD limiter makes it second order on smooth fields), and the
        diffusion flux -D_i f_i grad f_i, the latter obtained from an implicit
        solve of
        \f[ (f_i - f_i^*)/\Delta t - \nabla\cdot(D_i f_{i,f} \nabla f_i)
@@ -48,6 +50,21 @@ Description
     the momentum equation and the outflow totals of the granularDischarge
     function object, so the mass balance closes to round-off.
 
+    A species that is absent (f_i = 0 in every cell and on every boundary,
+    no source) is not transported: no fluxes are computed for it and it
+    stays exactly zero, so absent species cost nothing.
+
+    Time step: both stages are explicit in the fluxes, bounded for a
+    species Courant number (advection + drift) up to 1.  Above
+    maxSubCycleCo (default 1) the transport is sub-cycled, with a warning;
+    alphaPhi is then the average over the sub-steps.
+
+    Sources of fvOptions for a species field (e.g. scalarFieldSource, used
+    by the manufactured solutions of validation/verification) enter the
+    implicit diffusion solve, so that a steady solution does not depend on
+    the time step, and are then added explicitly (not in flux form: a
+    source changes the species' mass by its integral).
+
 Usage
     Controls in system/fvSolution:
     \verbatim
@@ -63,6 +80,7 @@ Usage
             cAlpha          0;          // free-surface compression (0: off)
             fCompression    0.6;        // solids fraction of a full bed
             nDriftLimiterIter 20;
+            maxSubCycleCo   1;          // sub-cycle above this Courant no.
         }
     }
     \endverbatim
@@ -113,17 +131,43 @@ class granularSpeciesTransport
         label nAdvectLimited_;
         label nDriftLimited_;
 
+        //- The sub-cycling warning was given
+        bool subCycleWarned_;
+
+        //- Species present this step: some f_i > 0 inside or on a
+        //- boundary, or a source; absent ones are skipped (they cost
+        //- nothing and stay zero exactly)
+        boolList present_;
+
 
     // Private Member Functions
 
-        //- Bulk advection stage
-        void advect();
+        //- Bulk advection stage over deltaT
+        void advect(const scalar deltaT);
 
-        //- Drift and diffusion stage
-        void driftAndDiffuse();
+        //- Drift and diffusion stage over deltaT
+        void driftAndDiffuse(const scalar deltaT);
+
+        //- Update present_
+        void findPresent();
+
+        //- Sub-steps for the species Courant number (bulk flux and the
+        //- last step's drift) to stay below maxSubCycleCo
+        label nSubCycles(const scalar deltaT) const;
 
         //- Update air = 1 - f including the boundary values
         void correctAir();
+
+        //- Rate of the fvOptions sources of a species per cell [1/s];
+        //- invalid if no option applies to it
+        tmp<scalarField> sourceRate(volScalarField& fi) const;
+
+        //- Add deltaT times the sources to the species that have one
+        void applySources
+        (
+            const PtrList<scalarField>& sources,
+            const scalar deltaT
+        );
 
         //- Apply limited face fluxes (one per species) over deltaT, add
         //- them to alphaPhi and update the mixture

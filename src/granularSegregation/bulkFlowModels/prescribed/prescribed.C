@@ -23,6 +23,8 @@ Foam::bulkFlowModels::prescribed::profileTypeNames
     { profileType::uniform, "uniform" },
     { profileType::simpleShear, "simpleShear" },
     { profileType::solidBodyRotation, "solidBodyRotation" },
+    { profileType::cellular, "cellular" },
+    { profileType::rollingDrum, "rollingDrum" },
 });
 
 
@@ -42,6 +44,117 @@ Foam::vector Foam::bulkFlowModels::prescribed::unitVector
             << exit(FatalIOError);
     }
     return v/mag(v);
+}
+
+
+Foam::scalar Foam::bulkFlowModels::prescribed::psi
+(
+    const scalar xi,
+    const scalar eta,
+    const scalar r,
+    scalar& psiXi,
+    scalar& psiEta
+) const
+{
+    if (profile_ == profileType::cellular)
+    {
+        const scalar k = constant::mathematical::pi/length_;
+        psiXi = r*cos(k*xi)*sin(k*eta);
+        psiEta = r*sin(k*xi)*cos(k*eta);
+        return r/k*sin(k*xi)*sin(k*eta);
+    }
+
+    // rollingDrum
+    const scalar R = length_;
+    const scalar h = fillHeight_;
+    const scalar a2 = sqr(R) - sqr(h);
+    const scalar delta =
+        (sqr(xi) < a2) ? layerDepth_*(1 - sqr(xi)/a2) : 0;
+
+    if (eta >= h)
+    {
+        psiXi = 0;
+        psiEta = 0;
+        return 0;
+    }
+
+    if (eta <= h - delta)
+    {
+        psiXi = -r*xi;
+        psiEta = -r*eta;
+        return 0.5*r*(sqr(R) - sqr(xi) - sqr(eta));
+    }
+
+    // In the flowing layer: psi_b(xi) G(s), G = s(2 - s)
+    const scalar dDelta = -2*layerDepth_*xi/a2;
+    const scalar s = (h - eta)/delta;
+    const scalar G = s*(2 - s);
+    const scalar dG = 2 - 2*s;
+    const scalar psiB = 0.5*r*(sqr(R) - sqr(xi) - sqr(h - delta));
+    const scalar dPsiB = r*(-xi + (h - delta)*dDelta);
+
+    psiXi = dPsiB*G + psiB*dG*(-s*dDelta/delta);
+    psiEta = psiB*dG*(-1/delta);
+    return psiB*G;
+}
+
+
+void Foam::bulkFlowModels::prescribed::planarFlux(const scalar t)
+{
+    const fvMesh& mesh = U_.mesh();
+    const pointField& pts = mesh.points();
+    const faceList& faces = mesh.faces();
+    const scalar r = rate_->value(t);
+
+    scalar dummyXi, dummyEta;
+    auto psiAt = [&](const vector& x)
+    {
+        const vector d(x - origin_);
+        return psi(d & e1_, d & e2_, r, dummyXi, dummyEta);
+    };
+
+    scalarField psiP(pts.size());
+    forAll(pts, pointi)
+    {
+        psiP[pointi] = psiAt(pts[pointi]);
+    }
+
+    // Circulation of psi axis around a face (points ordered by the
+    // right-hand rule of its area vector)
+    auto faceFlux = [&](const label facei)
+    {
+        const face& f = faces[facei];
+        scalar sum = 0;
+        forAll(f, k)
+        {
+            const label a = f[k];
+            const label b = f.nextLabel(k);
+            const scalar dz = (pts[b] - pts[a]) & axis_;
+            if (dz != 0)
+            {
+                sum +=
+                    dz*(psiP[a] + 4*psiAt(0.5*(pts[a] + pts[b])) + psiP[b])
+                   /6;
+            }
+        }
+        return sum;
+    };
+
+    scalarField& phiI = phi_.primitiveFieldRef();
+    forAll(phiI, facei)
+    {
+        phiI[facei] = faceFlux(facei);
+    }
+
+    surfaceScalarField::Boundary& phib = phi_.boundaryFieldRef();
+    forAll(phib, patchi)
+    {
+        const label start = mesh.boundary()[patchi].start();
+        forAll(phib[patchi], j)
+        {
+            phib[patchi][j] = faceFlux(start + j);
+        }
+    }
 }
 
 
@@ -66,8 +179,40 @@ Foam::bulkFlowModels::prescribed::velocity
         {
             return rate_->value(t)*(axis_ ^ (x - origin_));
         }
+        case profileType::cellular:
+        case profileType::rollingDrum:
+        {
+            const scalar r = rate_->value(t);
+            tmp<vectorField> tu(new vectorField(x.size()));
+            vectorField& u = tu.ref();
+            forAll(x, i)
+            {
+                const vector d(x[i] - origin_);
+                scalar psiXi, psiEta;
+                psi(d & e1_, d & e2_, r, psiXi, psiEta);
+                u[i] = psiEta*e1_ - psiXi*e2_;
+            }
+            return tu;
+        }
     }
     return tmp<vectorField>::New(x.size(), Zero);
+}
+
+
+Foam::scalar Foam::bulkFlowModels::prescribed::positive
+(
+    const word& key
+) const
+{
+    const scalar v(coeffs_.get<scalar>(key));
+    if (!(v > 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword '" << key << "' in " << coeffs_.name()
+            << " must be > 0, found " << v << nl
+            << exit(FatalIOError);
+    }
+    return v;
 }
 
 
@@ -86,7 +231,12 @@ Foam::bulkFlowModels::prescribed::prescribed
     origin_(coeffs_.getOrDefault<vector>("origin", Zero)),
     normal_(Zero),
     direction_(Zero),
-    axis_(Zero)
+    axis_(Zero),
+    e1_(Zero),
+    e2_(Zero),
+    length_(0),
+    fillHeight_(0),
+    layerDepth_(0)
 {
     switch (profile_)
     {
@@ -115,6 +265,53 @@ Foam::bulkFlowModels::prescribed::prescribed
             rate_ = Function1<scalar>::New("omega", coeffs_);
             break;
         }
+        case profileType::cellular:
+        {
+            axis_ = unitVector("axis");
+            e1_ = unitVector("direction");
+            if (mag(axis_ & e1_) > 1e-9)
+            {
+                FatalIOErrorInFunction(coeffs_)
+                    << "Keywords 'axis' and 'direction' in "
+                    << coeffs_.name() << " must be orthogonal" << nl
+                    << exit(FatalIOError);
+            }
+            e2_ = axis_ ^ e1_;
+            length_ = positive("length");
+            rate_ = Function1<scalar>::New("speed", coeffs_);
+            break;
+        }
+        case profileType::rollingDrum:
+        {
+            axis_ = unitVector("axis");
+            e2_ = unitVector("normal");
+            if (mag(axis_ & e2_) > 1e-9)
+            {
+                FatalIOErrorInFunction(coeffs_)
+                    << "Keywords 'axis' and 'normal' in "
+                    << coeffs_.name() << " must be orthogonal" << nl
+                    << exit(FatalIOError);
+            }
+            e1_ = e2_ ^ axis_;
+            length_ = positive("radius");
+            fillHeight_ = coeffs_.getOrDefault<scalar>("fillHeight", 0);
+            layerDepth_ = positive("layerDepth");
+            if
+            (
+                mag(fillHeight_) >= length_
+             || layerDepth_ >= length_ - fillHeight_
+            )
+            {
+                FatalIOErrorInFunction(coeffs_)
+                    << "In " << coeffs_.name() << ": need |fillHeight| < "
+                    << "radius and layerDepth < radius - fillHeight, found "
+                    << "radius " << length_ << ", fillHeight "
+                    << fillHeight_ << ", layerDepth " << layerDepth_ << nl
+                    << exit(FatalIOError);
+            }
+            rate_ = Function1<scalar>::New("omega", coeffs_);
+            break;
+        }
     }
 
     correct();
@@ -133,8 +330,17 @@ void Foam::bulkFlowModels::prescribed::correct()
     const scalar t = mesh.time().value();
 
     U_.primitiveFieldRef() = velocity(mesh.C().primitiveField(), t);
-    phi_.primitiveFieldRef() =
-        velocity(mesh.Cf().primitiveField(), t) & mesh.Sf().primitiveField();
+
+    if (planar())
+    {
+        planarFlux(t);
+    }
+    else
+    {
+        phi_.primitiveFieldRef() =
+            velocity(mesh.Cf().primitiveField(), t)
+          & mesh.Sf().primitiveField();
+    }
 
     volVectorField::Boundary& Ub = U_.boundaryFieldRef();
     surfaceScalarField::Boundary& phib = phi_.boundaryFieldRef();
@@ -144,7 +350,10 @@ void Foam::bulkFlowModels::prescribed::correct()
         const fvPatch& p = mesh.boundary()[patchi];
         const vectorField up(velocity(p.Cf(), t));
 
-        phib[patchi] = up & p.Sf();
+        if (!planar())
+        {
+            phib[patchi] = up & p.Sf();
+        }
 
         if (!Ub[patchi].coupled())
         {

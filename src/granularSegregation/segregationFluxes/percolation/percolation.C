@@ -25,8 +25,18 @@ Foam::segregationFluxes::percolation::percolation
 :
     segregationFlux(typeName, dict, mixture),
     K_(readSpeciesCoeffs("K", dimTime)),
-    coarse_(-1)
+    coarse_(-1),
+    shearRateRef_(coeffs_.getOrDefault<scalar>("shearRateRef", 0)),
+    UName_(coeffs_.getOrDefault<word>("U", "U"))
 {
+    if (coeffs_.found("shearRateRef") && !(shearRateRef_ > 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword 'shearRateRef' in " << coeffs_.name()
+            << " must be > 0, found " << shearRateRef_ << nl
+            << exit(FatalIOError);
+    }
+
     if (coeffs_.found("coarse"))
     {
         const word coarseName(coeffs_.get<word>("coarse"));
@@ -78,6 +88,45 @@ Foam::segregationFluxes::percolation::percolation
 }
 
 
+void Foam::segregationFluxes::percolation::correct()
+{
+    if (shearRateRef_ <= 0)
+    {
+        return;
+    }
+
+    const fvMesh& mesh = mixture_.mesh();
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+
+    const volScalarField gammaDot
+    (
+        sqrt(2.0)*mag(symm(fvc::grad(U)))
+    );
+
+    tmp<surfaceScalarField> ta
+    (
+        fvc::interpolate
+        (
+            min
+            (
+                gammaDot/dimensionedScalar("shearRateRef", inv(dimTime), shearRateRef_),
+                scalar(1)
+            )
+        )
+    );
+
+    if (activation_.valid())
+    {
+        activation_() = ta;
+    }
+    else
+    {
+        activation_.reset(ta.ptr());
+        activation_->rename("percolationActivation");
+    }
+}
+
+
 Foam::tmp<Foam::surfaceScalarField>
 Foam::segregationFluxes::percolation::phiDrift(const label i) const
 {
@@ -101,6 +150,16 @@ Foam::segregationFluxes::percolation::phiDrift(const label i) const
     (
         Kr*fvc::interpolate(1 - mixture_.f())*(g & mesh.Sf())
     );
+    if (shearRateRef_ > 0)
+    {
+        if (!activation_.valid())
+        {
+            FatalErrorInFunction
+                << "percolation: shear activation used before correct()"
+                << exit(FatalError);
+        }
+        tphi.ref() *= activation_();
+    }
     tphi.ref().rename("phiPercolation." + mixture_.names()[i]);
     zeroBoundaries(tphi.ref());
 

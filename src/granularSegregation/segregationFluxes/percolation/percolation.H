@@ -20,12 +20,23 @@ Description
     \f$K\f$ of the coarse species must be zero, and every species with
     \f$K_i > 0\f$ must be smaller than the coarse one; both are checked.
 
+    Optional shear activation (not in the paper, off by default): with
+    \c shearRateRef \f$\dot\gamma_r\f$ the drift is multiplied by
+    \f$\min(|\dot\gamma|/\dot\gamma_r, 1)\f$, \f$|\dot\gamma| =
+    \sqrt{2}|\mathrm{symm}(\nabla u)|\f$, so that grains percolate where the
+    bed shears (Savage and Lun 1988: the percolation velocity grows with the
+    shear rate) and not in rigidly moving material.  Eq. (4c) as published
+    acts everywhere, also in a bed turning rigidly in a drum, where it
+    drives the fines to the wall.
+
 Usage
     \verbatim
     percolationCoeffs
     {
         coarse  coarse;                     // optional: default the largest
         K       { fines 1e-10; coarse 0; }  // [s], >= 0, every species
+        shearRateRef 10;                    // [1/s] optional, > 0
+        U       U;                          // with shearRateRef: velocity
     }
     \endverbatim
 
@@ -62,6 +73,15 @@ class percolation
         //- Index of the coarse species
         label coarse_;
 
+        //- Shear activation: reference shear rate (0: off) [1/s]
+        scalar shearRateRef_;
+
+        //- Velocity field name (shear activation)
+        word UName_;
+
+        //- Shear activation factor at the faces
+        autoPtr<surfaceScalarField> activation_;
+
 
 public:
 
@@ -81,6 +101,9 @@ public:
     // Member Functions
 
         virtual bool hasDrift(const label i) const { return K_[i] > 0; }
+
+        //- Update the shear activation (if selected)
+        virtual void correct();
 
         virtual tmp<surfaceScalarField> phiDrift(const label i) const;
 };

@@ -1,0 +1,63 @@
+// Stop before writing if the solution diverged: a non-finite velocity,
+// pressure or species fraction, or species fractions out of their bounds
+// (f_i < -boundsTolerance or f > fMax + boundsTolerance; the transport
+// keeps them to round-off, so this means explicit transport beyond its
+// stability limit, e.g. maxSubCycleCo > 1), ends the run with a fatal
+// error, so that no such fields are written and the last written time
+// stays the restart point
+{
+    const auto diverged = [](const scalar sum) { return !std::isfinite(sum); };
+
+    wordList bad;
+
+    if (diverged(gSum(mag(U.primitiveField()))))
+    {
+        bad.append(U.name());
+    }
+    if (diverged(gSum(mag(p_rgh.primitiveField()))))
+    {
+        bad.append(p_rgh.name());
+    }
+    forAll(mixture.fs(), i)
+    {
+        if (diverged(gSum(mag(mixture.fi(i).primitiveField()))))
+        {
+            bad.append(mixture.fi(i).name());
+        }
+    }
+
+    if (bad.empty())
+    {
+        scalar lo = GREAT;
+        forAll(mixture.fs(), i)
+        {
+            lo = min(lo, gMin(mixture.fi(i).primitiveField()));
+        }
+        const scalar hi = gMax(mixture.f().primitiveField());
+
+        if (lo < -boundsTolerance || hi > mixture.fMax() + boundsTolerance)
+        {
+            FatalErrorInFunction
+                << "Species fractions out of bounds at time "
+                << runTime.timeName() << ": min f_i = " << lo
+                << ", max f = " << hi << " (fMax " << mixture.fMax()
+                << ", boundsTolerance " << boundsTolerance
+                << " in system/controlDict).  The explicit transport went"
+                << " beyond its stability limit (keep maxSubCycleCo <= 1 in"
+                << " system/fvSolution, or reduce maxCo/deltaT).  Nothing was"
+                << " written for this time." << nl
+                << exit(FatalError);
+        }
+    }
+
+    if (bad.size())
+    {
+        FatalErrorInFunction
+            << "Non-finite values in " << bad << " at time "
+            << runTime.timeName() << " (deltaT " << runTime.deltaTValue()
+            << "): the solution diverged.  Nothing was written for this"
+            << " time; restart from the last written time with a smaller"
+            << " maxCo/deltaT or a bounded scheme." << nl
+            << exit(FatalError);
+    }
+}
