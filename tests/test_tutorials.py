@@ -102,3 +102,49 @@ def test_short_hopper_unstructured_gmsh_mesh(case_dir):
     assert t["dischargedFraction"][-1] > 0.99
     _, y = segregation_in_time(t, "fines", 20)
     assert abs(y[0] - 0.6) < 0.02
+
+
+def _drum_report(case: Path) -> dict[str, float]:
+    out = (case / "log.drumReport").read_text()
+    import re
+    si = float(re.search(r"std\(c\)/mean\(c\): \S+ at t = 0 s, (\S+)", out).group(1))
+    inner, outer = map(float, re.search(
+        r"inner half \(r < R/2\) fines fraction (\S+), outer half (\S+)", out).groups())
+    radial = read_table_csv(case / "postProcessing" / "drumReport" / "drumRadial.csv")
+    return dict(si=si, inner=inner, outer=outer, rim=radial[-1][-1])
+
+
+def read_table_csv(path: Path) -> list[list[float]]:
+    import csv
+    with open(path) as fh:
+        rows = list(csv.reader(fh))[1:]
+    return [[float(v) for v in r] for r in rows]
+
+
+def test_rotating_drum_radial_segregation(case_dir):
+    """rotatingDrum at 12 cells per quarter wall, 5 turns: the shear-
+    activated percolation makes a fines-rich core and a coarse rim
+    (measured at 24 cells: index 0.119, inner half 0.517, outer 0.496,
+    outer ring 0.40);
+    eq. (4c) as published (-paper) sends the fines to the wall instead.
+    Solids mass (to round-off over the steps) and bounds are kept in both."""
+    res = {}
+    for variant in ("", "-paper"):
+        case = run_tutorial("rotatingDrum", case_dir / (variant or "activated"),
+                            "-cells", "12", variant)
+        log = (case / "log.granularSegregationFoam").read_text()
+        import re
+        for s in ("fines", "coarse"):
+            m = [float(v) for v in re.findall(rf"Species {s}: mass = (\S+)", log)]
+            # ~2500 steps of round-off (measured 1.5e-12)
+            assert abs(m[-1] - m[0]) / m[0] < 1e-11
+        mins = [float(v) for v in re.findall(r"min = (\S+)", log)]
+        assert min(mins) >= -1e-15          # round-off (measured -5e-20)
+        res[variant] = _drum_report(case)
+        print(variant or "activated", res[variant])
+    act, paper = res[""], res["-paper"]
+    # measured at 12 cells: index 0.122, inner 0.504, outer 0.494, outer
+    # ring 0.414; -paper: outer ring 0.613
+    assert act["si"] > 0.05 and act["inner"] > act["outer"]
+    assert act["rim"] < 0.45
+    assert paper["rim"] > 0.55

@@ -141,7 +141,10 @@ def test_sub_cycling_keeps_co2_bounded(case_dir):
         if sub == 1.0:
             assert proc.returncode == 0
             hist = V.log_history(case)
-            assert "2 sub-cycles" in out and "sub-cycled" in out
+            assert "sub-cycled" in out
+            # two sub-steps in every step: the count must not feed back on
+            # itself (it grew to 1500 when sub-steps' drift accumulated)
+            assert set(re.findall(r"(\d+) sub-cycles", out)) == {"2"}
             lo = min(hist["min.fines"].min(), hist["min.coarse"].min())
             assert lo >= 0 and hist["max.fines"].max() <= 0.4 + 1e-12
             m = hist["mass.fines"]

@@ -261,6 +261,40 @@ def table(results: list[Result]) -> str:
     return head + "\n".join(lines) + "\n"
 
 
+def summary(results: list[Result]) -> str:
+    """Counts of the classes per Courant setting and scheme, the widths of
+    the default scheme, and the runs that did not pass."""
+    names = ["pass", "new extrema", "unbounded/mass", "stopped"]
+    out = ["| Co | scheme | " + " | ".join(names) + " |",
+           "|---|---|" + "---|" * len(names)]
+    for c in COURANT:
+        for sch in SCHEMES:
+            g = [grade(r) for r in results if r.courant == c and r.scheme == sch]
+            if g:
+                out.append(f"| {c} | {sch} | " + " | ".join(str(g.count(k)) for k in range(4)) + " |")
+    out.append("")
+    out.append("Interface width in cells (10-90 %), default scheme, by mesh and Co:")
+    out.append("")
+    meshes_ = list(dict.fromkeys(r.mesh for r in results))
+    out.append("| scene | mesh | " + " | ".join(COURANT) + " |")
+    out.append("|---|---|" + "---|" * len(COURANT))
+    for sc in ("pocket", "step"):
+        for m in meshes_:
+            w = {r.courant: r.widthCells for r in results
+                 if r.scene == sc and r.mesh == m and r.scheme == DEFAULT_SCHEME}
+            if w:
+                out.append(f"| {sc} | {m} | " + " | ".join(
+                    f"{w[c]:.2f}" if c in w and np.isfinite(w[c]) else "-" for c in COURANT) + " |")
+    out.append("")
+    bad = [r for r in results if grade(r)]
+    out.append(f"Runs that did not pass: {len(bad)} of {len(results)}.")
+    for r in bad:
+        out.append(f"- {r.mesh} / {r.scene} / {r.scheme} / Co {r.courant}: "
+                   f"{names[grade(r)]}; min f_i {r.minF:.2e}, max f - fMax "
+                   f"{r.maxFminusFMax:.2e}; {r.message[:110]}")
+    return "\n".join(out) + "\n"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out", type=Path)
@@ -296,6 +330,7 @@ def main() -> None:
         for r in results:
             w.writerow(asdict(r))
     (a.out / "table.md").write_text(table(results))
+    (a.out / "summary.md").write_text(summary(results))
     heatmap(a.out / "stabilityMap.png", results, a.meshes, a.scenes)
     print(f"{len(results)} runs in {time.perf_counter() - t0:.0f} s")
 

@@ -982,6 +982,14 @@ void Foam::granularSpeciesTransport::solve()
         const scalar dtSub = deltaT/nSub;
         for (label k = 0; k < nSub; ++k)
         {
+            // per sub-step: the flux magnitudes of this sub-step only (the
+            // last one is kept for the Courant number of the next step)
+            if (k > 0)
+            {
+                sumPhiMax_ = 0;
+                addMagSum(phi_, sumPhiMax_);
+            }
+
             advect(dtSub);
             driftAndDiffuse(dtSub);
 
