@@ -148,3 +148,32 @@ def test_rotating_drum_radial_segregation(case_dir):
     assert act["si"] > 0.05 and act["inner"] > act["outer"]
     assert act["rim"] < 0.45
     assert paper["rim"] > 0.55
+
+
+def test_hopper3d_snappy_smoke(case_dir):
+    """tutorials/hopper3D at 8 mm: the STL surface meshed by snappyHexMesh
+    passes checkMesh with the named patches, and 0.1 s of discharge on 2
+    ranks (decomposePar, mpirun, reconstructPar) closes the mass balance
+    and lets material out of the orifice only."""
+    import re
+    case = case_dir / "hopper3D"
+    shutil.copytree(TUTORIALS / "hopper3D", case,
+                    ignore=shutil.ignore_patterns("0", "[1-9]*", "processor*",
+                                                  "postProcessing", "log.*",
+                                                  "polyMesh", "triSurface"))
+    cd = case / "system" / "controlDict"
+    text = re.sub(r"\nendTime\s+[^;]*;", "\nendTime 0.1;", cd.read_text())
+    cd.write_text(re.sub(r"\nwriteInterval\s+[^;]*;", "\nwriteInterval 0.05;", text))
+    proc = subprocess.run(["bash", "-c", "./Allclean >/dev/null; ./Allrun -cell 0.008 -np 2"],
+                          cwd=case, env=foam_env(), capture_output=True, text=True,
+                          timeout=900)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    check = (case / "log.checkMesh").read_text()
+    assert "Mesh OK." in check
+    boundary = (case / "constant/polyMesh/boundary").read_text()
+    for patch in ("walls", "orifice", "top"):
+        assert re.search(rf"\n\s*{patch}\s*\n\s*\{{", boundary), patch
+    t = read_table(find_table(case))
+    assert np.abs(t["balanceError"]).max() < 1e-12
+    assert t["dischargedFraction"][-1] > 0.001
+    assert abs(t["outOther"][-1]) < 1e-12
