@@ -190,6 +190,10 @@ void Foam::granularSpeciesTransport::applyFluxes
 
     forAll(fs, i)
     {
+        if (!present_[i])
+        {
+            continue;
+        }
         volScalarField& fi = fs[i];
         fi.primitiveFieldRef() -=
             deltaT*fvc::surfaceIntegrate(F[i])().primitiveField();
@@ -413,7 +417,8 @@ void Foam::granularSpeciesTransport::advect(const scalar deltaT)
         mixture_,
         corrs,
         deltaT,
-        controls.getOrDefault<label>("nDriftLimiterIter", 20)
+        controls.getOrDefault<label>("nDriftLimiterIter", 20),
+        present_
     );
 
     applyFluxes(corrs, deltaT);
@@ -546,7 +551,7 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
             "nDriftLimiterIter", 20
         );
 
-    nDriftLimited_ = limitDrift(mixture_, F, deltaT, nIter);
+    nDriftLimited_ = limitDrift(mixture_, F, deltaT, nIter, present_);
 
     applyFluxes(F, deltaT);
     applySources(sources, deltaT);
@@ -566,7 +571,8 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     const granularMixture& mixture,
     PtrList<surfaceScalarField>& F,
     const scalar deltaT,
-    const label nIter
+    const label nIter,
+    const boolList& active
 )
 {
     const scalar fCap = mixture.fMax();
@@ -583,6 +589,10 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 
     forAll(F, i)
     {
+        if (!active[i])
+        {
+            continue;
+        }
         lamOut.set
         (
             i,
@@ -652,6 +662,10 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     {
         forAll(F, i)
         {
+            if (!active[i])
+            {
+                continue;
+            }
             const scalarField& Fi = F[i];
             const scalarField& lo = lamOut[i].primitiveField();
             scalarField& lf = lamI[i];
@@ -714,6 +728,10 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     PtrList<FieldField<Field, scalar>> lamB(N);
     forAll(F, i)
     {
+        if (!active[i])
+        {
+            continue;
+        }
         lamI.set(i, new scalarField(own.size(), 1.0));
         lamB.set(i, new FieldField<Field, scalar>(mesh.boundary().size()));
         forAll(mesh.boundary(), patchi)
@@ -736,6 +754,10 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 
         forAll(F, i)
         {
+            if (!active[i])
+            {
+                continue;
+            }
             const scalarField& Fi = F[i];
             const scalarField& lf = lamI[i];
             const scalarField& lo = lamOut[i].primitiveField();
@@ -899,6 +921,10 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 
     forAll(F, i)
     {
+        if (!active[i])
+        {
+            continue;
+        }
         F[i].primitiveFieldRef() *= lamI[i];
 
         forAll(mesh.boundary(), patchi)

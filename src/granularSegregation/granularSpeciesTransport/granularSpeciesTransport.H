@@ -216,13 +216,14 @@ public:
         //- no species becomes negative and sum f_i does not exceed fMax,
         //- starting from the current fields.  Returns the number of cells
         //- where the packing limit acted, as -(n+1) if the strict fallback
-        //- was needed.
+        //- was needed.  Species not active carry no flux and are skipped.
         static label limitDrift
         (
             const granularMixture& mixture,
             PtrList<surfaceScalarField>& F,
             const scalar deltaT,
-            const label nIter
+            const label nIter,
+            const boolList& active
         );
 
 };
