@@ -11,7 +11,8 @@ from gsf import templates as T
 from gsf import hopper as H
 
 from gsf.boxes import (ALL_MECHANISMS, BINARY, EMPTY_SIDES,  # noqa: F401
-                       lid_driven_box, setup_system, write_granular)
+                       lid_driven_box, setup_system, slice_channel,
+                       write_granular)
 
 
 def periodic_slice(root: Path, n: int = 100, steps: int = 200,
@@ -22,17 +23,7 @@ def periodic_slice(root: Path, n: int = 100, steps: int = 200,
     dt = 0.5 / n
     setup_system(case, steps * dt, dt, frozen=True, f_scheme=f_scheme)
     write_granular(case, g=(0, 0, 0))
-    patches = """    left  { type cyclic; neighbourPatch right; faces (left); }
-    right { type cyclic; neighbourPatch left;  faces (right); }
-    frontAndBack { type empty; faces (front back bottom top); }"""
-    block_mesh_box(case, (1.0, 0.01, 0.01), (n, 1, 1), patches)
-    x = case.cell_centres()[:, 0]
-    slice_ = (x > 0.3) & (x < 0.5)
-    bc = "    left { type cyclic; }\n    right { type cyclic; }\n" + EMPTY_SIDES
-    case.write_scalar_field("f.fines", np.where(slice_, 0.40, 0.05), bc)
-    case.write_scalar_field("f.coarse", np.where(slice_, 0.02, 0.40), bc)
-    case.write_vector_field("U", (1.0, 0.0, 0.0), bc)
-    case.write_scalar_field("p_rgh", 0.0, bc, dims="[1 -1 -2 0 0 0 0]")
+    slice_channel(case, n)
     return case
 
 

@@ -98,3 +98,20 @@ compositeCoeffs { mechanisms (diffusion shearInduced percolation); }
 diffusionCoeffs { D { fines 1e-6; coarse 4e-6; } }
 shearInducedCoeffs { eta { fines 1e-6; coarse 1e-5; } U0 1e-3; }
 percolationCoeffs { coarse coarse; K { fines 2e-3; coarse 0; } }"""
+
+
+def slice_channel(case: Case, n: int) -> None:
+    """Mesh and fields of the periodic channel x in [0, 1] (one cell deep):
+    uniform U = 1 m/s and a sharp fines-rich slice in [0.3, 0.5] (fines
+    0.40/0.05, coarse 0.02/0.40).  The case's system/ must be written."""
+    patches = """    left  { type cyclic; neighbourPatch right; faces (left); }
+    right { type cyclic; neighbourPatch left;  faces (right); }
+    frontAndBack { type empty; faces (front back bottom top); }"""
+    block_mesh_box(case, (1.0, 0.01, 0.01), (n, 1, 1), patches)
+    x = (np.arange(n) + 0.5) / n
+    inside = (x > 0.3) & (x < 0.5)
+    bc = "    left { type cyclic; }\n    right { type cyclic; }\n" + EMPTY_SIDES
+    case.write_scalar_field("f.fines", np.where(inside, 0.40, 0.05), bc)
+    case.write_scalar_field("f.coarse", np.where(inside, 0.02, 0.40), bc)
+    case.write_vector_field("U", (1.0, 0.0, 0.0), bc)
+    case.write_scalar_field("p_rgh", 0.0, bc, dims="[1 -1 -2 0 0 0 0]")

@@ -234,14 +234,7 @@ def plot(path: Path, name: str, rows: list[Row]) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("out", type=Path)
-    ap.add_argument("--only", nargs="*", choices=list(CASES), default=list(CASES))
-    ap.add_argument("--work", type=Path, default=None,
-                    help="where the cases run (default OUT/cases)")
-    a = ap.parse_args()
-    a.out.mkdir(parents=True, exist_ok=True)
-    work = a.work or a.out / "cases"
-    work.mkdir(parents=True, exist_ok=True)
+    a, work = V.study_args(ap, CASES)
     for name in a.only:
         t0 = time.perf_counter()
         rows = CASES[name](work)

@@ -54,7 +54,8 @@ import numpy as np
 
 from gsf import meshes
 from gsf import templates as T
-from gsf.boxes import BINARY, EMPTY_SIDES, setup_system, write_granular
+from gsf.boxes import (BINARY, EMPTY_SIDES, setup_system, slice_channel,
+                       write_granular)
 from gsf.foamcase import Case, block_mesh_box
 
 RATIO = BINARY["fines"][0] / BINARY["coarse"][0]
@@ -137,17 +138,7 @@ def slice_case(root: Path, n: int, scheme: str = "Gauss vanLeer",
     setup_system(case, 1.0, dt, frozen=False, f_scheme=scheme, c_alpha=c_alpha)
     write_granular(case, g=(0, 0, 0), extra=prescribed(
         "        profile uniform;\n        value (1 0 0);"))
-    patches = """    left  { type cyclic; neighbourPatch right; faces (left); }
-    right { type cyclic; neighbourPatch left;  faces (right); }
-    frontAndBack { type empty; faces (front back bottom top); }"""
-    block_mesh_box(case, (1.0, 0.01, 0.01), (n, 1, 1), patches)
-    x = (np.arange(n) + 0.5) / n
-    inside = (x > SLICE[0]) & (x < SLICE[1])
-    bc = "    left { type cyclic; }\n    right { type cyclic; }\n" + EMPTY_SIDES
-    case.write_scalar_field("f.fines", np.where(inside, 0.40, 0.05), bc)
-    case.write_scalar_field("f.coarse", np.where(inside, 0.02, 0.40), bc)
-    case.write_vector_field("U", (1.0, 0.0, 0.0), bc)
-    case.write_scalar_field("p_rgh", 0.0, bc, dims="[1 -1 -2 0 0 0 0]")
+    slice_channel(case, n)
     return case
 
 
@@ -594,21 +585,28 @@ CASES = {"slice": run_slice, "column": run_column, "shear": run_shear,
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("out", type=Path, help="output folder (CSV, PNG, tables)")
-    ap.add_argument("--only", nargs="*", choices=list(CASES), default=list(CASES))
     ap.add_argument("--quick", action="store_true",
                     help="fewer refinements and 10^4 steps for the long run")
+    a, work = study_args(ap, CASES)
+    for name in a.only:
+        t0 = time.perf_counter()
+        lines = CASES[name](a.out, work, a.quick)
+        (a.out / f"{name}.md").write_text("\n".join(lines) + "\n")
+        print(f"== {name} ({time.perf_counter() - t0:.0f} s)\n" + "\n".join(lines))
+
+
+def study_args(ap: argparse.ArgumentParser, cases) -> tuple[argparse.Namespace, Path]:
+    """The arguments every study takes (OUT, --only, --work), parsed; the
+    output and work folders created."""
+    ap.add_argument("out", type=Path, help="output folder (CSV, PNG, tables)")
+    ap.add_argument("--only", nargs="*", choices=list(cases), default=list(cases))
     ap.add_argument("--work", type=Path, default=None,
                     help="where the cases run (default OUT/cases)")
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     work = a.work or a.out / "cases"
     work.mkdir(parents=True, exist_ok=True)
-    for name in a.only:
-        t0 = time.perf_counter()
-        lines = CASES[name](a.out, work, a.quick)
-        (a.out / f"{name}.md").write_text("\n".join(lines) + "\n")
-        print(f"== {name} ({time.perf_counter() - t0:.0f} s)\n" + "\n".join(lines))
+    return a, work
 
 
 if __name__ == "__main__":

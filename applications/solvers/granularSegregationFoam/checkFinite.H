@@ -1,8 +1,10 @@
 // Stop before writing if the solution diverged: a non-finite velocity,
 // pressure or species fraction, or species fractions out of their bounds
-// (f_i < -boundsTolerance or f > fMax + boundsTolerance; the transport
-// keeps them to round-off, so this means explicit transport beyond its
-// stability limit, e.g. maxSubCycleCo > 1), ends the run with a fatal
+// (f_i < -boundsTolerance or f > fMax + packingTolerance; the transport
+// keeps f_i >= 0 to round-off and f <= fMax to the accumulated continuity
+// error of the pressure solution in packed flowing regions, so this means
+// explicit transport beyond its stability limit, e.g. maxSubCycleCo > 1),
+// ends the run with a fatal
 // error, so that no such fields are written and the last written time
 // stays the restart point
 {
@@ -35,13 +37,14 @@
         }
         const scalar hi = gMax(mixture.f().primitiveField());
 
-        if (lo < -boundsTolerance || hi > mixture.fMax() + boundsTolerance)
+        if (lo < -boundsTolerance || hi > mixture.fMax() + packingTolerance)
         {
             FatalErrorInFunction
                 << "Species fractions out of bounds at time "
                 << runTime.timeName() << ": min f_i = " << lo
                 << ", max f = " << hi << " (fMax " << mixture.fMax()
-                << ", boundsTolerance " << boundsTolerance
+                << "; boundsTolerance " << boundsTolerance
+                << ", packingTolerance " << packingTolerance
                 << " in system/controlDict).  The explicit transport went"
                 << " beyond its stability limit (keep maxSubCycleCo <= 1 in"
                 << " system/fvSolution, or reduce maxCo/deltaT).  Nothing was"

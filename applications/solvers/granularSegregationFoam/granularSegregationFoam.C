@@ -76,6 +76,14 @@ int main(int argc, char *argv[])
         runTime.controlDict().getOrDefault<scalar>("boundsTolerance", 1e-6)
     );
 
+    // Excess of f over fMax that counts as a failure: packed flowing
+    // regions creep above fMax by the continuity error of the pressure
+    // solution (1e-6 after 1.6 s in the 3D hopper)
+    const scalar packingTolerance
+    (
+        runTime.controlDict().getOrDefault<scalar>("packingTolerance", 1e-4)
+    );
+
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 

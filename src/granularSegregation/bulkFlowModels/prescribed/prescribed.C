@@ -199,6 +199,24 @@ Foam::bulkFlowModels::prescribed::velocity
 }
 
 
+void Foam::bulkFlowModels::prescribed::checkOrthogonal
+(
+    const vector& a,
+    const word& aKey,
+    const vector& b,
+    const word& bKey
+) const
+{
+    if (mag(a & b) > 1e-9)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keywords '" << aKey << "' and '" << bKey << "' in "
+            << coeffs_.name() << " must be orthogonal" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::scalar Foam::bulkFlowModels::prescribed::positive
 (
     const word& key
@@ -249,13 +267,7 @@ Foam::bulkFlowModels::prescribed::prescribed
         {
             normal_ = unitVector("normal");
             direction_ = unitVector("direction");
-            if (mag(normal_ & direction_) > 1e-9)
-            {
-                FatalIOErrorInFunction(coeffs_)
-                    << "Keywords 'normal' and 'direction' in "
-                    << coeffs_.name() << " must be orthogonal" << nl
-                    << exit(FatalIOError);
-            }
+            checkOrthogonal(normal_, "normal", direction_, "direction");
             rate_ = Function1<scalar>::New("shearRate", coeffs_);
             break;
         }
@@ -269,13 +281,7 @@ Foam::bulkFlowModels::prescribed::prescribed
         {
             axis_ = unitVector("axis");
             e1_ = unitVector("direction");
-            if (mag(axis_ & e1_) > 1e-9)
-            {
-                FatalIOErrorInFunction(coeffs_)
-                    << "Keywords 'axis' and 'direction' in "
-                    << coeffs_.name() << " must be orthogonal" << nl
-                    << exit(FatalIOError);
-            }
+            checkOrthogonal(axis_, "axis", e1_, "direction");
             e2_ = axis_ ^ e1_;
             length_ = positive("length");
             rate_ = Function1<scalar>::New("speed", coeffs_);
@@ -285,13 +291,7 @@ Foam::bulkFlowModels::prescribed::prescribed
         {
             axis_ = unitVector("axis");
             e2_ = unitVector("normal");
-            if (mag(axis_ & e2_) > 1e-9)
-            {
-                FatalIOErrorInFunction(coeffs_)
-                    << "Keywords 'axis' and 'normal' in "
-                    << coeffs_.name() << " must be orthogonal" << nl
-                    << exit(FatalIOError);
-            }
+            checkOrthogonal(axis_, "axis", e2_, "normal");
             e1_ = e2_ ^ axis_;
             length_ = positive("radius");
             fillHeight_ = coeffs_.getOrDefault<scalar>("fillHeight", 0);

@@ -166,6 +166,15 @@ private:
         //- A positive scalar from the keyword, fatal otherwise
         scalar positive(const word& key) const;
 
+        //- Fatal unless the unit vectors of the two keywords are orthogonal
+        void checkOrthogonal
+        (
+            const vector& a,
+            const word& aKey,
+            const vector& b,
+            const word& bKey
+        ) const;
+
 
 public:
 
