@@ -939,7 +939,8 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 
 Foam::label Foam::granularSpeciesTransport::nSubCycles
 (
-    const scalar deltaT
+    const scalar deltaT,
+    const scalarField& sumPhi
 ) const
 {
     const dictionary& controls = mesh_.solverDict(mixture_.fi(0).name());
@@ -954,9 +955,6 @@ Foam::label Foam::granularSpeciesTransport::nSubCycles
     }
 
     // Courant number of the bulk flux and of the last step's drift
-    scalarField sumPhi(mesh_.nCells(), Zero);
-    addMagSum(phi_, sumPhi);
-
     scalar Co = 0;
     forAll(sumPhi, celli)
     {
@@ -971,10 +969,13 @@ Foam::label Foam::granularSpeciesTransport::nSubCycles
 void Foam::granularSpeciesTransport::solve()
 {
     const scalar deltaT = mesh_.time().deltaTValue();
-    const label nSub = nSubCycles(deltaT);
+    // Sum of |phi| per cell: phi is fixed during the species stage
+    scalarField sumPhi(mesh_.nCells(), Zero);
+    addMagSum(phi_, sumPhi);
 
-    sumPhiMax_ = 0;
-    addMagSum(phi_, sumPhiMax_);
+    const label nSub = nSubCycles(deltaT, sumPhi);
+
+    sumPhiMax_ = sumPhi;
 
     if (nSub == 1)
     {
@@ -1012,8 +1013,7 @@ void Foam::granularSpeciesTransport::solve()
             // last one is kept for the Courant number of the next step)
             if (k > 0)
             {
-                sumPhiMax_ = 0;
-                addMagSum(phi_, sumPhiMax_);
+                sumPhiMax_ = sumPhi;
             }
 
             advect(dtSub);

@@ -151,9 +151,14 @@ class granularSpeciesTransport
         //- Update present_
         void findPresent();
 
-        //- Sub-steps for the species Courant number (bulk flux and the
-        //- last step's drift) to stay below maxSubCycleCo
-        label nSubCycles(const scalar deltaT) const;
+        //- Sub-steps for the species Courant number (the bulk flux, given
+        //- as sum |phi| per cell, and the last step's drift) to stay below
+        //- maxSubCycleCo
+        label nSubCycles
+        (
+            const scalar deltaT,
+            const scalarField& sumPhi
+        ) const;
 
         //- Update air = 1 - f including the boundary values
         void correctAir();
