@@ -36,6 +36,7 @@ Description
 #include "granularSpeciesTransport.H"
 #include "cachedReconstruct.H"
 #include "bulkFlowModel.H"
+#include "heapPolicy.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,6 +53,10 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+
+    // Freed field storage stays in the heap (controlDict retainFreedMemory)
+    heapPolicy::apply(runTime);
+
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
