@@ -117,6 +117,12 @@ Foam::granularSpeciesTransport::granularSpeciesTransport
     }
 
     addMagSum(phi_, sumPhiMax_);
+
+    // The diffusion step applies its matrix's face flux (fvMatrix::flux)
+    forAll(mixture.fs(), i)
+    {
+        mesh_.setFluxRequired(mixture.fs()[i].name());
+    }
 }
 
 
@@ -538,7 +544,12 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
 
             fEqn.solve();
 
-            F[i] -= gamma*fvc::snGrad(fi)*mesh_.magSf();
+            // The diffusive face flux of the solved matrix, including its
+            // non-orthogonal correction: applying it to f* reproduces the
+            // solution exactly (recomputing -gamma snGrad(f) would need
+            // another gradient per species and differ by the correction's
+            // lag on non-orthogonal faces).  fvm::Sp adds no face flux.
+            F[i] += fEqn.flux();
 
             // Keep f* and apply the flux below: exact conservation
             fi = fStar;
