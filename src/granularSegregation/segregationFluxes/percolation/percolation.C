@@ -90,39 +90,45 @@ Foam::segregationFluxes::percolation::percolation
 
 void Foam::segregationFluxes::percolation::correct()
 {
-    if (shearRateRef_ <= 0)
+    const fvMesh& mesh = mixture_.mesh();
+    const meshObjects::gravity& g = meshObjects::gravity::New(mesh.time());
+
+    tmp<surfaceScalarField> tflux
+    (
+        fvc::interpolate(1 - mixture_.f())*(g & mesh.Sf())
+    );
+
+    if (shearRateRef_ > 0)
     {
-        return;
+        const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+
+        const volScalarField gammaDot
+        (
+            sqrt(2.0)*mag(symm(fvc::grad(U)))
+        );
+
+        tflux.ref() *=
+            fvc::interpolate
+            (
+                min
+                (
+                    gammaDot
+                   /dimensionedScalar("shearRateRef", inv(dimTime), shearRateRef_),
+                    scalar(1)
+                )
+            );
     }
 
-    const fvMesh& mesh = mixture_.mesh();
-    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+    zeroBoundaries(tflux.ref());
 
-    const volScalarField gammaDot
-    (
-        sqrt(2.0)*mag(symm(fvc::grad(U)))
-    );
-
-    tmp<surfaceScalarField> ta
-    (
-        fvc::interpolate
-        (
-            min
-            (
-                gammaDot/dimensionedScalar("shearRateRef", inv(dimTime), shearRateRef_),
-                scalar(1)
-            )
-        )
-    );
-
-    if (activation_.valid())
+    if (baseFlux_.valid())
     {
-        activation_() = ta;
+        baseFlux_() = tflux;
     }
     else
     {
-        activation_.reset(ta.ptr());
-        activation_->rename("percolationActivation");
+        baseFlux_.reset(tflux.ptr());
+        baseFlux_->rename("percolationFlux");
     }
 }
 
@@ -130,14 +136,15 @@ void Foam::segregationFluxes::percolation::correct()
 Foam::tmp<Foam::surfaceScalarField>
 Foam::segregationFluxes::percolation::phiDrift(const label i) const
 {
-    const fvMesh& mesh = mixture_.mesh();
-
     if (K_[i] <= 0)
     {
         return zeroFlux("phiPercolation." + mixture_.names()[i]);
     }
 
-    const meshObjects::gravity& g = meshObjects::gravity::New(mesh.time());
+    if (!baseFlux_.valid())
+    {
+        const_cast<percolation&>(*this).correct();
+    }
 
     const dimensionedScalar Kr
     (
@@ -146,22 +153,8 @@ Foam::segregationFluxes::percolation::phiDrift(const label i) const
         K_[i]*(1 - mixture_.d(i).value()/mixture_.d(coarse_).value())
     );
 
-    tmp<surfaceScalarField> tphi
-    (
-        Kr*fvc::interpolate(1 - mixture_.f())*(g & mesh.Sf())
-    );
-    if (shearRateRef_ > 0)
-    {
-        if (!activation_.valid())
-        {
-            FatalErrorInFunction
-                << "percolation: shear activation used before correct()"
-                << exit(FatalError);
-        }
-        tphi.ref() *= activation_();
-    }
+    tmp<surfaceScalarField> tphi(Kr*baseFlux_());
     tphi.ref().rename("phiPercolation." + mixture_.names()[i]);
-    zeroBoundaries(tphi.ref());
 
     return tphi;
 }

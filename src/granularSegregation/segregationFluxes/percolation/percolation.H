@@ -79,8 +79,10 @@ class percolation
         //- Velocity field name (shear activation)
         word UName_;
 
-        //- Shear activation factor at the faces
-        autoPtr<surfaceScalarField> activation_;
+        //- K-free face flux: interpolate(1 - f)*(g & Sf) [times the shear
+        //  activation], zero on the boundary; the same for every species,
+        //  so computed once per correct()
+        autoPtr<surfaceScalarField> baseFlux_;
 
 
 public:
@@ -102,7 +104,8 @@ public:
 
         virtual bool hasDrift(const label i) const { return K_[i] > 0; }
 
-        //- Update the shear activation (if selected)
+        //- Update the species-independent face flux (air fraction, shear
+        //  activation)
         virtual void correct();
 
         virtual tmp<surfaceScalarField> phiDrift(const label i) const;

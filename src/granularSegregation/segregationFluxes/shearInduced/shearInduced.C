@@ -45,19 +45,23 @@ void Foam::segregationFluxes::shearInduced::correct()
     const vector ones(1, 1, 1);
     const dimensionedScalar U0("U0", dimVelocity, U0_);
 
-    tmp<volVectorField> tdir
+    const volVectorField dir
     (
+        "shearInducedDirection",
         (fvc::grad(U) & ones)/(mag(U) + U0)
     );
 
-    if (shearDir_.valid())
+    tmp<surfaceScalarField> tflux(fvc::interpolate(dir) & mesh.Sf());
+    zeroBoundaries(tflux.ref());
+
+    if (dirFlux_.valid())
     {
-        shearDir_() = tdir;
+        dirFlux_() = tflux;
     }
     else
     {
-        shearDir_.reset(tdir.ptr());
-        shearDir_->rename("shearInducedDirection");
+        dirFlux_.reset(tflux.ptr());
+        dirFlux_->rename("shearInducedDirectionFlux");
     }
 }
 
@@ -65,19 +69,15 @@ void Foam::segregationFluxes::shearInduced::correct()
 Foam::tmp<Foam::surfaceScalarField>
 Foam::segregationFluxes::shearInduced::phiDrift(const label i) const
 {
-    if (!shearDir_.valid())
+    if (!dirFlux_.valid())
     {
         const_cast<shearInduced&>(*this).correct();
     }
 
     const dimensionedScalar eta("eta", dimArea/dimTime, eta_[i]);
 
-    tmp<surfaceScalarField> tphi
-    (
-        eta*(fvc::interpolate(shearDir_()) & mixture_.mesh().Sf())
-    );
+    tmp<surfaceScalarField> tphi(eta*dirFlux_());
     tphi.ref().rename("phiShear." + mixture_.names()[i]);
-    zeroBoundaries(tphi.ref());
 
     return tphi;
 }

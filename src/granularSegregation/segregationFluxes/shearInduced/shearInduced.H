@@ -62,8 +62,10 @@ class shearInduced
         //- Name of the velocity field
         word UName_;
 
-        //- eta-free drift direction (grad(U) & (1 1 1))/(|U| + U0) [1/m]
-        autoPtr<volVectorField> shearDir_;
+        //- eta-free drift face flux: interpolate((grad(U) & (1 1 1))
+        //  /(|U| + U0)) & Sf [m], zero on the boundary; the same for every
+        //  species, so computed once per correct()
+        autoPtr<surfaceScalarField> dirFlux_;
 
 
 public:
