@@ -144,6 +144,11 @@ PIMPLE
     pRefCell        0;
     pRefValue       0;
 }}
+
+cache
+{{
+    grad(U);
+}}
 """
 
 
