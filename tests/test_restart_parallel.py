@@ -10,10 +10,10 @@
   exact restart is not claimed; the bound is 1e-6 relative for the fields
   and 1e-7 absolute for the discharge columns, far below any physical
   difference and far above what the limiters' switching produces.
-- Parallel: decomposePar + mpirun -np 2 gives the serial discharge curve to
-  within 1e-3 absolute (the bound for outlet curves), with every segregation
-  mechanism on (drift and limiter across processor faces), and the mass
-  balance closes in parallel too.
+- Parallel: decomposePar + mpirun -np 2 with every linear solve converged
+  to 1e-13 and a fixed time step gives the serial outlet curve to 1e-6
+  (every segregation mechanism on: drift and limiter across processor
+  faces), and the mass balance closes in parallel too.
 """
 import re
 import shutil
@@ -21,6 +21,7 @@ import shutil
 import numpy as np
 
 from builders import ALL_MECHANISMS, hopper_wedge
+from gsf.discharge import segregation_in_time
 from gsf.foamcase import Case
 
 
@@ -60,9 +61,38 @@ def test_restart_reproduces_continuous_run(case_dir):
         assert np.allclose(ta[k], tb[k], rtol=0, atol=1e-7), k
 
 
+def tighten(case: Case, dt: float, tol: float) -> None:
+    """Fixed time step (serial and parallel take the same steps) and every
+    linear solve converged to tol (relTol 0)."""
+    set_entry(case, "adjustTimeStep", "no")
+    set_entry(case, "deltaT", f"{dt:g}")
+    fvs = case.root / "system" / "fvSolution"
+    text = re.sub(r"tolerance\s+[^;]+;", f"tolerance {tol:g};", fvs.read_text())
+    fvs.write_text(re.sub(r"relTol\s+[^;]+;", "relTol 0;", text))
+
+
 def test_parallel_matches_serial(case_dir):
+    """2 ranks against serial, fixed step, every linear solve converged to
+    1e-13 (relTol 0).  Measured over 1000 steps (p_rgh/species tolerance
+    1e-8 / 1e-10 / 1e-12 / 1e-13 / 1e-14):
+    - discharged fraction: 2.2e-7 / 4.2e-8 / 1.6e-8 / 1.2e-8 / 1.2e-8;
+    - cumulative fines fraction of the outflow: 4.8e-7 / 1.3e-7 / 1.0e-7 /
+      3.0e-8 / 1.1e-7;
+    - the outlet curve (fines fraction of the outflow in 20 bins of the
+      discharged fraction): 1.4e-7 at 1e-13;
+    - the one-step outflow composition (inst.fines): 5e-6 to 1.4e-5 at any
+      tolerance.
+    Below 1e-10 the difference no longer follows the solver tolerance: it
+    is round-off (the processor-local DIC preconditioner, the order of
+    face sums) grown by the limiters and the wall friction switch; it grows
+    in time (3e-11 at t = 0.1 s, 3e-8 at 0.5 s), as the restart test's
+    1e-10 perturbations do.  Bound: 1e-6 on the outlet curve and the
+    cumulative columns.  With the tutorial's tolerances (p_rgh relTol 0.01
+    in the intermediate correctors, adjustable step) the curves differ by
+    1.4e-4 (test_tutorials.py)."""
     serial = hopper_wedge(case_dir / "serial", end_time=1.0, mu=3.0,
                           segregation=ALL_MECHANISMS)
+    tighten(serial, 1e-3, 1e-13)
     par = Case(case_dir / "parallel")
     shutil.copytree(serial.root, par.root)
     serial.run("granularSegregationFoam")
@@ -72,11 +102,18 @@ def test_parallel_matches_serial(case_dir):
     par.run("decomposePar")
     par.run("mpirun", "-np", "2", "granularSegregationFoam", "-parallel",
             log="log.parallel", mpi=True)
+    assert re.search(r"nProcs\s*:\s*2", (par.root / "log.parallel").read_text())
     ts, tp = table(serial), table(par)
-    # compare on the serial times (both adjust dt independently)
-    for k in ("dischargedFraction", "cum.fines", "inst.fines"):
-        yp = np.interp(ts["time"], tp["time"], tp[k])
-        err = np.abs(yp - ts[k]).max()
+    assert len(ts["time"]) == len(tp["time"]) > 900
+    assert np.array_equal(ts["time"], tp["time"])
+    assert ts["dischargedFraction"][-1] > 0.1   # the hopper discharged
+    for k in ("dischargedFraction", "cum.fines", "cum.coarse"):
+        err = np.abs(tp[k] - ts[k]).max()
         print(f"{k}: max |parallel - serial| = {err:.2e}")
-        assert err < 1e-3, k
+        assert err < 1e-6, k
+    _, ys = segregation_in_time(ts, "fines", 20)
+    _, yp = segregation_in_time(tp, "fines", 20)
+    err = np.nanmax(np.abs(ys - yp))
+    print(f"outlet curve: max |parallel - serial| = {err:.2e}")
+    assert err < 1e-6
     assert np.abs(tp["balanceError"]).max() < 1e-12
