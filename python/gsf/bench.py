@@ -17,6 +17,7 @@ Usage: /usr/bin/python3 -m gsf.bench OUTDIR [--cell 0.0025] [--steps 2000]
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import shutil
 import subprocess
@@ -46,9 +47,12 @@ def _fixed_steps(case: Case, steps: int) -> None:
     cd.write_text(text)
 
 
-def granular_case(root: Path, cell: float, steps: int, species: int = 2) -> Case:
-    """The shortHopper6040 case at a cell size, fixed steps; species > 2
-    adds absent-free extra species splitting the fines."""
+def granular_case(root: Path, cell: float, steps: int, species: int = 2,
+                  heap: bool = True, cache: bool = True) -> Case:
+    """The shortHopper6040 case at a cell size, fixed steps; species != 2
+    changes the species (_split_species).  heap False: glibc's allocator
+    defaults (retainFreedMemory no); cache False: no cached grad(U) (the
+    state before those optimisations)."""
     case = copy_inputs(PROJECT / "tutorials" / "shortHopper6040", root)
     subprocess.run(["/usr/bin/python3", "-m", "gsf.hopper", str(root),
                     "--cylinder-height", "0.079", "--cell-size", f"{cell}"],
@@ -59,12 +63,41 @@ def granular_case(root: Path, cell: float, steps: int, species: int = 2) -> Case
         _split_species(case, species)
     case.run("setFields")
     _fixed_steps(case, steps)
+    if not heap:
+        cd = case.root / "system" / "controlDict"
+        cd.write_text(cd.read_text().replace("\nstartFrom", "\nretainFreedMemory no;\nstartFrom", 1))
+    if not cache:
+        fvs = case.root / "system" / "fvSolution"
+        fvs.write_text(re.sub(r"\ncache\s*\{[^}]*\}", "\n", fvs.read_text()))
     return case
+
+
+def _one_species(case: Case) -> None:
+    """A monodisperse bed: the coarse species alone at the mixture's total
+    solids fraction (shear-induced drift and diffusion still computed;
+    percolation has no partner)."""
+    gp = case.root / "constant" / "granularProperties"
+    text = gp.read_text()
+    text = text.replace("species         (fines coarse);", "species         (coarse);")
+    text = text.replace("fines           { d 0.5e-3; rho 2100; }", "")
+    for key in ("fines 6.5e-8;", "fines 2.1e-7;", "fines 1e-10;"):
+        text = text.replace(key, "")
+    gp.write_text(text)
+    (case.root / "0" / "f.fines").unlink()
+    sf = case.root / "system" / "setFieldsDict"
+    t = sf.read_text()
+    t = re.sub(r"volScalarFieldValue f\.fines\s+\S+\n", "", t)
+    t = re.sub(r"volScalarFieldValue f\.coarse 0\.1808", "volScalarFieldValue f.coarse 0.452", t)
+    sf.write_text(t)
 
 
 def _split_species(case: Case, n: int) -> None:
     """n species: the fines split into n - 1 equal sizes between 0.5 and
-    0.9 mm, each with the fines' coefficients (the coarse stays)."""
+    0.9 mm, each with the fines' coefficients (the coarse stays); n = 1:
+    the coarse alone (_one_species)."""
+    if n == 1:
+        _one_species(case)
+        return
     gp = case.root / "constant" / "granularProperties"
     text = gp.read_text()
     names = ["fines"] + [f"s{k}" for k in range(1, n - 1)]
@@ -156,9 +189,16 @@ snGradSchemes { default uncorrected; }
     return case
 
 
-def timed(case: Case, app: str) -> tuple[float, float]:
-    """Wall time [s] and peak resident memory [MB] of one run."""
-    env = foam_env()
+HEAP_TUNABLES = "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=2147483647"
+
+
+def timed(case: Case, app: str, tunables: str = "") -> tuple[float, float]:
+    """Wall time [s] and peak resident memory [MB] of one run; tunables:
+    GLIBC_TUNABLES for the run (HEAP_TUNABLES gives interFoam the heap
+    policy granularSegregationFoam sets itself)."""
+    env = dict(foam_env())
+    if tunables:
+        env["GLIBC_TUNABLES"] = tunables
     t0 = time.perf_counter()
     proc = subprocess.run(["/usr/bin/time", "-v", app, "-case", str(case.root)],
                           env=env, capture_output=True, text=True)
@@ -170,7 +210,8 @@ def timed(case: Case, app: str) -> tuple[float, float]:
     return wall, rss / 1024
 
 
-def per_step(make, app: str, steps: int, repeats: int) -> tuple[float, float, int]:
+def per_step(make, app: str, steps: int, repeats: int,
+             tunables: str = "") -> tuple[float, float, int]:
     """Cost per step [s] from two runs of the same case with steps/4 and
     steps steps (start-up and I/O cancel), best of the repeats; peak
     memory [MB] and cells of the longer run."""
@@ -178,11 +219,197 @@ def per_step(make, app: str, steps: int, repeats: int) -> tuple[float, float, in
     best = float("inf")
     mem = 0.0
     for _ in range(repeats):
-        w1, _m = timed(short, app)
-        w2, m2 = timed(long_, app)
+        w1, _m = timed(short, app, tunables)
+        w2, m2 = timed(long_, app, tunables)
         best = min(best, (w2 - w1) / (steps - max(1, steps // 4)))
         mem = max(mem, m2)
     return best, mem, long_.n_cells()
+
+
+def wedge(out: Path, cell: float, steps: int, repeats: int) -> dict:
+    """Part 1 (against interFoam, with and without the optimisations that
+    have switches) and the species count on the hopper wedge."""
+    work = out / "cases"
+    work.mkdir(parents=True, exist_ok=True)
+
+    def gran(n_species: int, heap: bool = True, cache: bool = True):
+        tag = f"{n_species}{'' if heap else 'h'}{'' if cache else 'c'}"
+        return lambda n: granular_case(work / f"granular{tag}_{n}", cell, n, n_species,
+                                       heap, cache)
+
+    def inter(n: int) -> Case:
+        g = granular_case(work / f"granularForInter_{n}", cell, n)
+        return inter_case(work / f"interFoam_{n}", g, n)
+
+    r: dict = {"cell": cell, "steps": steps, "repeats": repeats}
+    r["granular"], r["granularMB"], r["cells"] = per_step(
+        gran(2), "granularSegregationFoam", steps, repeats)
+    r["granularNoHeap"], r["granularNoHeapMB"], _ = per_step(
+        gran(2, heap=False), "granularSegregationFoam", steps, repeats)
+    r["granularNoCache"], _, _ = per_step(
+        gran(2, cache=False), "granularSegregationFoam", steps, repeats)
+    r["inter"], r["interMB"], _ = per_step(inter, "interFoamGsf", steps, repeats)
+    r["interHeap"], r["interHeapMB"], _ = per_step(
+        inter, "interFoamGsf", steps, repeats, HEAP_TUNABLES)
+    r["species"] = {2: r["granular"]}
+    for n in (1, 3, 4, 5):
+        r["species"][n] = per_step(gran(n), "granularSegregationFoam", steps, repeats)[0]
+    return r
+
+
+def fit_power(x, y) -> tuple[float, float]:
+    """Least-squares y = a x^b in log-log: (a, b)."""
+    b, loga = np.polyfit(np.log(x), np.log(y), 1)
+    return float(np.exp(loga)), float(b)
+
+
+def plots(out: Path, w: dict, sc: dict) -> list[str]:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = []
+    ser = sc["serial"]
+    cells = np.array([s["cells"] for s in ser], float)
+    cost = np.array([s["per_step"] for s in ser])
+    mem = np.array([s["peak_mb"] for s in ser])
+    a, b = fit_power(cells, cost)
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    ax[0].loglog(cells, cost, "o-", label="measured, serial")
+    xx = np.geomspace(cells.min(), cells.max(), 50)
+    ax[0].loglog(xx, a * xx ** b, "--", label=f"fit: cells^{b:.2f}")
+    ax[0].loglog(xx, cost[0] * (xx / cells[0]) ** 1.1, ":", label="target: cells^1.1")
+    for p in sc["parallel"]:
+        if p["ranks"] > 1:
+            ax[0].loglog([p["cells"]], [p["per_step"]], "s", label=f"{p['ranks']} ranks")
+    ax[0].set_xlabel("cells")
+    ax[0].set_ylabel("wall time per step [s]")
+    ax[0].legend()
+    ax[1].semilogx(cells, 1e6 * cost / cells, "o-")
+    ax[1].set_xlabel("cells")
+    ax[1].set_ylabel("wall time per cell per step [us]")
+    ax[1].set_ylim(bottom=0)
+    ax[2].plot(cells / 1e3, mem, "o-")
+    ax[2].set_xlabel("cells [thousands]")
+    ax[2].set_ylabel("peak memory [MB]")
+    fig.suptitle("3D hopper (snappyHexMesh), 2 species, every mechanism")
+    fig.tight_layout()
+    fig.savefig(out / "scaling.png", dpi=110)
+    plt.close(fig)
+    names.append("scaling.png")
+
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    sp = sorted((int(k), v) for k, v in w["species"].items())
+    ax[0].plot([n for n, _ in sp], [v / w["species"][2] for _, v in sp], "o-", label="measured")
+    ax[0].plot([1, 5], [1 - 0.1, 1 + 0.3], ":", label="target: +10 % per species")
+    ax[0].set_xlabel("species")
+    ax[0].set_ylabel("cost per step / cost with 2 species")
+    ax[0].legend()
+    labels = ["granular", "granular\nglibc heap", "granular\nno grad(U) cache",
+              "interFoam", "interFoam\nheap policy"]
+    vals = [w["granular"], w["granularNoHeap"], w["granularNoCache"], w["inter"], w["interHeap"]]
+    ax[1].bar(range(len(vals)), [1e3 * v for v in vals])
+    ax[1].set_xticks(range(len(vals)))
+    ax[1].set_xticklabels(labels, fontsize=8)
+    ax[1].set_ylabel("wall time per step [ms]")
+    ax[1].set_title(f"hopper wedge, {w['cells']} cells")
+    fig.tight_layout()
+    fig.savefig(out / "perstep.png", dpi=110)
+    plt.close(fig)
+    names.append("perstep.png")
+    return names
+
+
+def report(out: Path, w: dict, sc: dict | None) -> str:
+    g, i = w["granular"], w["inter"]
+    sp = w["species"]
+    lines = [
+        "# Benchmark results (bench/run, one run)",
+        "",
+        "## 1. Cost per step against interFoam (hopper wedge)",
+        "",
+        f"Hopper wedge, {w['cells']} cells ({w['cell'] * 1e3:g} mm), fixed step {DT:g} s, "
+        f"serial. Cost per step = (wall of {w['steps']} steps - wall of {w['steps'] // 4} "
+        f"steps) / {w['steps'] - w['steps'] // 4}, best of {w['repeats']}.",
+        "",
+        "| solver | per step [ms] | ratio to interFoam (glibc heap) | ratio to interFoam (same heap policy) | peak memory [MB] |",
+        "|---|---|---|---|---|",
+        f"| granularSegregationFoam (2 species, all mechanisms) | {1e3 * g:.3f} | {g / i:.2f} | "
+        f"{g / w['interHeap']:.2f} | {w['granularMB']:.0f} |",
+        f"| granularSegregationFoam, retainFreedMemory no | {1e3 * w['granularNoHeap']:.3f} | "
+        f"{w['granularNoHeap'] / i:.2f} | {w['granularNoHeap'] / w['interHeap']:.2f} | "
+        f"{w['granularNoHeapMB']:.0f} |",
+        f"| granularSegregationFoam, no cache of grad(U) | {1e3 * w['granularNoCache']:.3f} | "
+        f"{w['granularNoCache'] / i:.2f} | {w['granularNoCache'] / w['interHeap']:.2f} | |",
+        f"| interFoam (built with -D__restrict__=), glibc heap | {1e3 * i:.3f} | 1 | "
+        f"{i / w['interHeap']:.2f} | {w['interMB']:.0f} |",
+        f"| interFoam, GLIBC_TUNABLES = the heap policy | {1e3 * w['interHeap']:.3f} | "
+        f"{w['interHeap'] / i:.2f} | 1 | {w['interHeapMB']:.0f} |",
+        "",
+        "Effect of the switchable optimisations, this run: retaining freed memory "
+        f"{w['granularNoHeap'] / g:.2f}x faster; caching grad(U) {w['granularNoCache'] / g:.2f}x.",
+        "",
+        "## 2a. Species count (hopper wedge)",
+        "",
+        "| species | per step [ms] | relative to 2 species | added per species (from 1) |",
+        "|---|---|---|---|",
+    ] + [f"| {n} | {1e3 * v:.3f} | {v / sp[2]:.3f} | "
+         f"{'' if n == 1 else f'{((v / sp[1]) ** (1 / (n - 1)) - 1) * 100:.1f} %'} |"
+         for n, v in sorted(sp.items())]
+    a, b = fit_power(list(sp.keys()), list(sp.values())) if len(sp) > 1 else (0, 0)
+    slope = np.polyfit(sorted(sp), [sp[n] for n in sorted(sp)], 1)[0]
+    lines += ["", f"Linear fit: each species adds {1e3 * slope:.3f} ms per step = "
+              f"{slope / sp[2] * 100:.1f} % of the 2-species cost "
+              f"({slope / sp[1] * 100:.1f} % of the 1-species cost); power fit exponent "
+              f"{b:.2f}.", ""]
+    if sc:
+        ser = sc["serial"]
+        cells = np.array([s["cells"] for s in ser], float)
+        cost = np.array([s["per_step"] for s in ser])
+        mem = np.array([s["peak_mb"] for s in ser])
+        _, be = fit_power(cells, cost)
+        mslope, mint = np.polyfit(cells, mem, 1)
+        lines += [
+            "## 2b. Cells (3D hopper, snappyHexMesh)",
+            "",
+            f"tutorials/hopper3D meshed at each cell size; every size starts from the 5 mm "
+            f"run's flow at t = 0.5 s (mapFields) and takes fixed steps of "
+            f"{sc['dtRef']:.3g} s x cell/5 mm (the same Courant number). Serial.",
+            "",
+            "| cell [mm] | cells | steps (short, long) | per step [s] | per cell per step [us] | peak memory [MB] | memory per cell [kB] |",
+            "|---|---|---|---|---|---|---|",
+        ] + [f"| {s['cell'] * 1e3:g} | {s['cells']} | {s['steps'][0]}, {s['steps'][1]} | "
+             f"{s['per_step']:.4g} | {1e6 * s['per_step'] / s['cells']:.2f} | "
+             f"{s['peak_mb']:.0f} | {1024 * s['peak_mb'] / s['cells']:.2f} |" for s in ser] + [
+            "",
+            f"Fitted exponent: cost per step ~ cells^{be:.3f} (target <= 1.1). "
+            f"Memory: {mint:.0f} MB + {mslope * 1024 * 1024:.0f} bytes per cell (linear fit).",
+            "",
+        ]
+        par = sc["parallel"]
+        if len(par) == 2:
+            s1, s2 = par
+            lines += [
+                "## 3. Parallel",
+                "",
+                f"{s1['cells']} cells ({s1['cell'] * 1e3:g} mm), hierarchical decomposition "
+                f"(2 1 1): 1 rank {s1['per_step']:.4g} s per step, 2 ranks "
+                f"{s2['per_step']:.4g} s; speed-up {s1['per_step'] / s2['per_step']:.2f} "
+                f"(target >= 1.8). Peak memory {s1['peak_mb']:.0f} MB serial, "
+                f"{s2['peak_mb']:.0f} MB over both ranks.",
+                "",
+            ]
+        o = sc["outlet"]
+        lines += [
+            f"Whole 3D discharge at {o['cell'] * 1e3:g} mm, serial against 2 ranks (the "
+            f"tutorial's tolerances, adjustable step): outlet fines fraction in 20 bins "
+            f"max |diff| {o['segregationMaxDiff']:.2g}, RMS {o['segregationRmsDiff']:.2g}; "
+            f"discharged fraction max |diff| {o['dischargedMaxDiff']:.2g}; mass balance "
+            f"{o['balance1']:.1g} / {o['balance2']:.1g}; wall {o['wall1']:.0f} s serial, "
+            f"{o['wall2']:.0f} s on 2 ranks (meshing included).",
+            "",
+        ]
+    return "\n".join(lines)
 
 
 def main() -> None:
@@ -191,43 +418,23 @@ def main() -> None:
     ap.add_argument("--cell", type=float, default=0.0025)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--no-scaling", action="store_true",
+                    help="skip the 3D cell and parallel scaling (about 15 min)")
+    ap.add_argument("--scale-cells", type=float, nargs="+",
+                    default=[0.006, 0.004, 0.0026, 0.0016, 0.0012])
+    ap.add_argument("--parallel-cell", type=float, default=0.0016)
     a = ap.parse_args()
-    work = a.out / "cases"
-    work.mkdir(parents=True, exist_ok=True)
-
-    def gran(n_species: int):
-        return lambda steps: granular_case(work / f"granular{n_species}_{steps}", a.cell,
-                                           steps, n_species)
-
-    def inter(steps: int) -> Case:
-        g = granular_case(work / f"granularForInter_{steps}", a.cell, steps)
-        return inter_case(work / f"interFoam_{steps}", g, steps)
-
-    g2, gm, cells = per_step(gran(2), "granularSegregationFoam", a.steps, a.repeats)
-    i1, im, _ = per_step(inter, "interFoamGsf", a.steps, a.repeats)
-    species = {2: g2}
-    for n in (3, 4, 5):
-        species[n] = per_step(gran(n), "granularSegregationFoam", a.steps, a.repeats)[0]
-    lines = [
-        "# Benchmark results (python3 -m gsf.bench, one run)",
-        "",
-        f"Hopper wedge, {cells} cells ({a.cell * 1e3:g} mm), fixed step {DT:g} s, serial. "
-        f"Cost per step = (wall of {a.steps} steps - wall of {a.steps // 4} steps) / "
-        f"{a.steps - a.steps // 4}, best of {a.repeats}; the two solvers alternate.",
-        "",
-        "| solver | per step [ms] | ratio to interFoam | peak memory [MB] |",
-        "|---|---|---|---|",
-        f"| granularSegregationFoam (2 species, all mechanisms) | {1e3 * g2:.3f} | "
-        f"{g2 / i1:.2f} | {gm:.0f} |",
-        f"| interFoam (built with -D__restrict__=) | {1e3 * i1:.3f} | 1 | {im:.0f} |",
-        "",
-        "| species | per step [ms] | relative to 2 species | added per species |",
-        "|---|---|---|---|",
-    ] + [f"| {n} | {1e3 * w:.3f} | {w / g2:.3f} | "
-         f"{'' if n == 2 else f'{(w / g2 - 1) / (n - 2) * 100:.1f} %'} |"
-         for n, w in sorted(species.items())]
-    (a.out / "results.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    w = wedge(a.out, a.cell, a.steps, a.repeats)
+    (a.out / "wedge.json").write_text(json.dumps(w, indent=1))
+    sc = None
+    if not a.no_scaling:
+        from gsf import benchscale
+        sc = benchscale.run(a.out, a.scale_cells, a.parallel_cell, benchscale.REF_CELL)
+    text = report(a.out, w, sc)
+    if sc:
+        text += "\n" + "\n".join(f"![{n}]({n})" for n in plots(a.out, w, sc)) + "\n"
+    (a.out / "results.md").write_text(text)
+    print(text)
 
 
 if __name__ == "__main__":
