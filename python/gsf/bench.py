@@ -423,9 +423,17 @@ def main() -> None:
     ap.add_argument("--scale-cells", type=float, nargs="+",
                     default=[0.006, 0.004, 0.0026, 0.0016, 0.0012])
     ap.add_argument("--parallel-cell", type=float, default=0.0016)
+    ap.add_argument("--reuse-wedge", action="store_true",
+                    help="take part 1 and the species count from OUT/wedge.json of an "
+                         "earlier run instead of measuring them again")
     a = ap.parse_args()
-    w = wedge(a.out, a.cell, a.steps, a.repeats)
-    (a.out / "wedge.json").write_text(json.dumps(w, indent=1))
+    a.out = a.out.resolve()
+    if a.reuse_wedge:
+        w = json.loads((a.out / "wedge.json").read_text())
+        w["species"] = {int(k): v for k, v in w["species"].items()}
+    else:
+        w = wedge(a.out, a.cell, a.steps, a.repeats)
+        (a.out / "wedge.json").write_text(json.dumps(w, indent=1))
     sc = None
     if not a.no_scaling:
         from gsf import benchscale

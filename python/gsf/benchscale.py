@@ -87,7 +87,7 @@ def flowing(root: Path, cell: float, ref: Case, dt_ref: float) -> Case:
     """The hopper at a cell size started from the reference's flow at
     MAP_TIME, fixed step dt_ref * cell/REF_CELL, no output."""
     case = prepare(root, cell)
-    case.run("mapFields", str(ref.root), "-consistent", "-sourceTime", f"{MAP_TIME}")
+    case.run("mapFields", str(ref.root.resolve()), "-consistent", "-sourceTime", f"{MAP_TIME}")
     cd = case.root / "system" / "controlDict"
     text = re.sub(r"\nfunctions\s*\{.*", "\n", cd.read_text(), flags=re.S)
     cd.write_text(text)
@@ -175,7 +175,7 @@ def outlet_parallel(work: Path, cell: float) -> dict:
 
 
 def run(out: Path, cells: list[float], parallel_cell: float, outlet_cell: float) -> dict:
-    work = out / "cases" / "scale"
+    work = out.resolve() / "cases" / "scale"
     work.mkdir(parents=True, exist_ok=True)
     ref, dt_ref = reference(work / "ref")
     serial: list[StepCost] = []
