@@ -362,6 +362,11 @@ def report(out: Path, w: dict, sc: dict | None) -> str:
               f"{slope / sp[2] * 100:.1f} % of the 2-species cost "
               f"({slope / sp[1] * 100:.1f} % of the 1-species cost); power fit exponent "
               f"{b:.2f}.", ""]
+    lines += ["## 4. Profile and optimisations", "",
+              "The callgrind hot spots of this case are in [profile.md](profile.md) "
+              "(`bench/profile`); what was optimised, with the effect of each change "
+              "measured before and after, is in [optimisations.md](optimisations.md). "
+              "The two switchable ones are measured again in the table of section 1.", ""]
     if sc:
         ser = sc["serial"]
         cells = np.array([s["cells"] for s in ser], float)

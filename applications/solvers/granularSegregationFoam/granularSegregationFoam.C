@@ -25,7 +25,8 @@ Description
 
     Each stage of a time step lives in its own file: speciesEqns.H (species
     transport and mixture update), UEqn.H (momentum predictor), pEqn.H
-    (pressure corrector).
+    (pressure corrector); initCorrectPhi.H makes an initial flux computed
+    from U (set or mapped fields) divergence-free.
 
 \*---------------------------------------------------------------------------*/
 
@@ -37,6 +38,8 @@ Description
 #include "cachedReconstruct.H"
 #include "bulkFlowModel.H"
 #include "heapPolicy.H"
+#include "fixedValueFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,6 +65,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+    #include "initCorrectPhi.H"
 
     // Species Courant number limit (advection + drift), see setDeltaT.H
     scalar maxSpeciesCo
