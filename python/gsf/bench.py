@@ -320,6 +320,11 @@ def plots(out: Path, w: dict, sc: dict) -> list[str]:
     return names
 
 
+def _iters(s: dict) -> str:
+    its = s.get("iterations")
+    return " / ".join(f"{its[k]:.1f}" for k in ("p_rgh", "U", "f")) if its else ""
+
+
 def report(out: Path, w: dict, sc: dict | None) -> str:
     g, i = w["granular"], w["inter"]
     sp = w["species"]
@@ -381,11 +386,13 @@ def report(out: Path, w: dict, sc: dict | None) -> str:
             f"run's flow at t = 0.5 s (mapFields) and takes fixed steps of "
             f"{sc['dtRef']:.3g} s x cell/5 mm (the same Courant number). Serial.",
             "",
-            "| cell [mm] | cells | steps (short, long) | per step [s] | per cell per step [us] | peak memory [MB] | memory per cell [kB] |",
-            "|---|---|---|---|---|---|---|",
+            "| cell [mm] | cells | steps (short, long) | per step [s] | per cell per step [us] | "
+            "peak memory [MB] | memory per cell [kB] | iterations per step: p_rgh / U / f |",
+            "|---|---|---|---|---|---|---|---|",
         ] + [f"| {s['cell'] * 1e3:g} | {s['cells']} | {s['steps'][0]}, {s['steps'][1]} | "
              f"{s['per_step']:.4g} | {1e6 * s['per_step'] / s['cells']:.2f} | "
-             f"{s['peak_mb']:.0f} | {1024 * s['peak_mb'] / s['cells']:.2f} |" for s in ser] + [
+             f"{s['peak_mb']:.0f} | {1024 * s['peak_mb'] / s['cells']:.2f} | "
+             f"{_iters(s)} |" for s in ser] + [
             "",
             f"Fitted exponent: cost per step ~ cells^{be:.3f} (target <= 1.1). "
             f"Memory: {mint:.0f} MB + {mslope * 1024 * 1024:.0f} bytes per cell (linear fit).",

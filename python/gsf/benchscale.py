@@ -43,6 +43,19 @@ class StepCost:
     steps: tuple[int, int]
     per_step: float
     peak_mb: float
+    iterations: dict[str, float] | None = None
+
+
+def solver_iterations(log: str) -> dict[str, float]:
+    """Linear-solver iterations per time step of a run's log: p_rgh (all
+    correctors), U (sum of the components), species (all f.*)."""
+    steps = max(1, len(re.findall(r"\nTime = ", log)))
+    out = {}
+    for key, pat in (("p_rgh", r"Solving for p_rgh,"), ("U", r"Solving for U[xyz],"),
+                     ("f", r"Solving for f\.[^,]+,")):
+        its = re.findall(pat + r".*No Iterations (\d+)", log)
+        out[key] = sum(int(i) for i in its) / steps
+    return out
 
 
 def _allrun(case: Path, *args: str, timeout: float = 3600) -> None:
@@ -113,7 +126,11 @@ def timed(case: Case, steps: int, ranks: int) -> tuple[float, float]:
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, cwd=case.root, env=env, capture_output=True, text=True)
     wall = time.perf_counter() - t0
-    (case.root / f"log.bench.{ranks}.{steps}").write_text(proc.stdout + proc.stderr)
+    log = case.root / f"log.bench.{ranks}.{steps}"
+    log.write_text(proc.stdout + proc.stderr)
+    keep = case.root.parent / "logs" / case.root.name
+    keep.mkdir(parents=True, exist_ok=True)
+    shutil.copy(log, keep / log.name)
     if proc.returncode != 0:
         raise RuntimeError(f"run failed in {case.root}:\n{proc.stderr[-2000:]}")
     # /usr/bin/time reports the largest process of the tree (mpirun's
@@ -137,7 +154,8 @@ def step_cost(case: Case, cell: float, ranks: int, steps: tuple[int, int],
         w2, m2 = timed(case, steps[1], ranks)
         best = min(best, (w2 - w1) / (steps[1] - steps[0]))
         mem = max(mem, m2)
-    return StepCost(cell, case.n_cells(), ranks, steps, best, mem)
+    its = solver_iterations((case.root / f"log.bench.{ranks}.{steps[1]}").read_text())
+    return StepCost(cell, case.n_cells(), ranks, steps, best, mem, its)
 
 
 def steps_for(cells: int) -> tuple[int, int]:

@@ -756,9 +756,16 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     }
 
     // Solids in- and outflow per cell [m3] with the given face limiters;
-    // inflow either limited (useLamIn) or with donors' limits only
+    // inflow either limited (useLamIn), with donors' limits only, or
+    // (raw) with no limiter at all
     auto balance =
-        [&](scalarField& in, scalarField& out, const bool useLamIn)
+        [&]
+        (
+            scalarField& in,
+            scalarField& out,
+            const bool useLamIn,
+            const bool raw = false
+        )
     {
         in = 0;
         out = 0;
@@ -782,12 +789,12 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
                 if (Ff > 0)
                 {
                     out[o] += lf[facei]*Ff;
-                    in[n] += (useLamIn ? lf[facei] : lo[o])*Ff;
+                    in[n] += (raw ? 1 : useLamIn ? lf[facei] : lo[o])*Ff;
                 }
                 else
                 {
                     out[n] -= lf[facei]*Ff;
-                    in[o] -= (useLamIn ? lf[facei] : lo[n])*Ff;
+                    in[o] -= (raw ? 1 : useLamIn ? lf[facei] : lo[n])*Ff;
                 }
             }
 
@@ -815,7 +822,8 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
                     }
                     else
                     {
-                        in[fc[j]] -= (useLamIn ? lp[j] : loN[j])*Fp[j];
+                        in[fc[j]] -=
+                            (raw ? 1 : useLamIn ? lp[j] : loN[j])*Fp[j];
                     }
                 }
             }
@@ -862,8 +870,6 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             break;
         }
 
-        balance(inUnlim, outDummy, false);
-
         forAll(li, celli)
         {
             if
@@ -878,14 +884,23 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
                 const scalar room =
                     max((fCap - f[celli])*V[celli], scalar(0))
                   + out[celli];
-                // room/inflow without overflow (inflow may be denormal);
-                // cut 1e-6 deeper than the exact ratio so that flow through
-                // a packed cell (inflow = outflow) settles in a few
+                // Scale the limiter by room/(inflow with the current face
+                // limiters): a face takes min(donor's, acceptor's), so the
+                // inflow falls by at most this ratio and the limiter
+                // compounds over the iterations until it acts below the
+                // donors' (scaling on the donors' limited inflow instead
+                // makes no progress once every donor is limited more than
+                // the acceptor).  in > room here, so the ratio is < 1; cut
+                // 1e-6 deeper than the exact ratio so that flow through a
+                // packed cell (inflow = outflow) settles in a few
                 // iterations instead of creeping towards the limit
-                if (inUnlim[celli] > room)
+                if (in[celli] > room)
                 {
-                    li[celli] =
-                        min(li[celli], (1 - 1e-6)*room/inUnlim[celli]);
+                    li[celli] = min
+                    (
+                        li[celli],
+                        (1 - 1e-6)*li[celli]*room/in[celli]
+                    );
                 }
             }
         }
@@ -894,8 +909,13 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
 
     if (!converged)
     {
-        // Strict pass: inflow limited to the room left, outflow not counted
-        balance(inUnlim, outDummy, false);
+        // Strict pass: inflow limited to the room left, outflow not
+        // counted.  The inflow limiter is scaled on the raw inflow: a face
+        // takes min(donor's limiter, acceptor's), so with the donors'
+        // limited inflow as the reference a cell whose donors are limited
+        // below its own limiter would still take in more than its room
+        // (a 3D hopper mapped onto a finer mesh packed to fMax + 0.048 so)
+        balance(inUnlim, outDummy, false, true);
 
         forAll(li, celli)
         {
