@@ -7,12 +7,13 @@ settings; the cost of each extra species; peak memory per cell.
 granularSegregationFoam runs the shortHopper6040 tutorial's case (two
 species, every mechanism on); interFoam runs the same hopper filled with
 one liquid of the bulk density and viscosity (alpha = 1 where the solids
-are), free surface against air, laminar.  Both run serially, one after the
-other; the cost per step is the difference of a long and a short run (so
+are), free surface against air, laminar.  All run serially, the
+configurations interleaved within each repeat; the cost per step is the
+difference of the CPU time (user + system) of a long and a short run (so
 start-up cancels), best of the repeats; the ratios are what to read.
 
 Usage: /usr/bin/python3 -m gsf.bench OUTDIR [--cell 0.0025] [--steps 2000]
-       [--repeats 2]
+       [--repeats 3]
 """
 from __future__ import annotations
 
@@ -21,8 +22,9 @@ import json
 import re
 import shutil
 import subprocess
-import time
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -193,37 +195,53 @@ HEAP_TUNABLES = "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=2147483647"
 
 
 def timed(case: Case, app: str, tunables: str = "") -> tuple[float, float]:
-    """Wall time [s] and peak resident memory [MB] of one run; tunables:
-    GLIBC_TUNABLES for the run (HEAP_TUNABLES gives interFoam the heap
-    policy granularSegregationFoam sets itself)."""
+    """CPU time [s, user + system] and peak resident memory [MB] of one
+    run; tunables: GLIBC_TUNABLES for the run (HEAP_TUNABLES gives
+    interFoam the heap policy granularSegregationFoam sets itself).  CPU
+    time rather than wall time: on a shared virtual machine the wall time
+    of the same run varied by up to 40 % between runs."""
     env = dict(foam_env())
     if tunables:
         env["GLIBC_TUNABLES"] = tunables
-    t0 = time.perf_counter()
     proc = subprocess.run(["/usr/bin/time", "-v", app, "-case", str(case.root)],
                           env=env, capture_output=True, text=True)
-    wall = time.perf_counter() - t0
     (case.root / f"log.{app}").write_text(proc.stdout + proc.stderr)
     if proc.returncode != 0:
         raise RuntimeError(f"{app} failed in {case.root}:\n{proc.stderr[-2000:]}")
+    cpu = sum(float(re.search(rf"{k} time \(seconds\): ([\d.]+)", proc.stderr).group(1))
+              for k in ("User", "System"))
     rss = float(re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr).group(1))
-    return wall, rss / 1024
+    return cpu, rss / 1024
 
 
-def per_step(make, app: str, steps: int, repeats: int,
-             tunables: str = "") -> tuple[float, float, int]:
-    """Cost per step [s] from two runs of the same case with steps/4 and
-    steps steps (start-up and I/O cancel), best of the repeats; peak
-    memory [MB] and cells of the longer run."""
-    short, long_ = make(max(1, steps // 4)), make(steps)
-    best = float("inf")
-    mem = 0.0
+@dataclass
+class Config:
+    """One measured configuration: case factory (steps -> Case), solver,
+    GLIBC_TUNABLES."""
+    make: Callable[[int], Case]
+    app: str = "granularSegregationFoam"
+    tunables: str = ""
+
+
+def per_step(configs: dict[str, Config], steps: int,
+             repeats: int) -> dict[str, tuple[float, float, int]]:
+    """Cost per step [s] of each configuration from two runs of the same
+    case with steps/4 and steps steps (start-up and I/O cancel), best of
+    the repeats, the configurations interleaved within each repeat (slow
+    phases of the machine hit all of them); peak memory [MB] and cells of
+    the longer run."""
+    n_short = max(1, steps // 4)
+    cases = {k: (c.make(n_short), c.make(steps)) for k, c in configs.items()}
+    best = {k: float("inf") for k in configs}
+    mem = {k: 0.0 for k in configs}
     for _ in range(repeats):
-        w1, _m = timed(short, app, tunables)
-        w2, m2 = timed(long_, app, tunables)
-        best = min(best, (w2 - w1) / (steps - max(1, steps // 4)))
-        mem = max(mem, m2)
-    return best, mem, long_.n_cells()
+        for k, c in configs.items():
+            short, long_ = cases[k]
+            t1, _m = timed(short, c.app, c.tunables)
+            t2, m2 = timed(long_, c.app, c.tunables)
+            best[k] = min(best[k], (t2 - t1) / (steps - n_short))
+            mem[k] = max(mem[k], m2)
+    return {k: (best[k], mem[k], cases[k][1].n_cells()) for k in configs}
 
 
 def wedge(out: Path, cell: float, steps: int, repeats: int) -> dict:
@@ -241,19 +259,22 @@ def wedge(out: Path, cell: float, steps: int, repeats: int) -> dict:
         g = granular_case(work / f"granularForInter_{n}", cell, n)
         return inter_case(work / f"interFoam_{n}", g, n)
 
-    r: dict = {"cell": cell, "steps": steps, "repeats": repeats}
-    r["granular"], r["granularMB"], r["cells"] = per_step(
-        gran(2), "granularSegregationFoam", steps, repeats)
-    r["granularNoHeap"], r["granularNoHeapMB"], _ = per_step(
-        gran(2, heap=False), "granularSegregationFoam", steps, repeats)
-    r["granularNoCache"], _, _ = per_step(
-        gran(2, cache=False), "granularSegregationFoam", steps, repeats)
-    r["inter"], r["interMB"], _ = per_step(inter, "interFoamGsf", steps, repeats)
-    r["interHeap"], r["interHeapMB"], _ = per_step(
-        inter, "interFoamGsf", steps, repeats, HEAP_TUNABLES)
+    configs = {
+        "granular": Config(gran(2)),
+        "granularNoHeap": Config(gran(2, heap=False)),
+        "granularNoCache": Config(gran(2, cache=False)),
+        "inter": Config(inter, "interFoamGsf"),
+        "interHeap": Config(inter, "interFoamGsf", HEAP_TUNABLES),
+    }
+    configs.update({f"species{n}": Config(gran(n)) for n in (1, 3, 4, 5)})
+    res = per_step(configs, steps, repeats)
+    r: dict = {"cell": cell, "steps": steps, "repeats": repeats, "measure": "cpu",
+               "cells": res["granular"][2]}
+    for k in ("granular", "granularNoHeap", "granularNoCache", "inter", "interHeap"):
+        r[k], r[k + "MB"] = res[k][0], res[k][1]
     r["species"] = {2: r["granular"]}
     for n in (1, 3, 4, 5):
-        r["species"][n] = per_step(gran(n), "granularSegregationFoam", steps, repeats)[0]
+        r["species"][n] = res[f"species{n}"][0]
     return r
 
 
@@ -311,13 +332,17 @@ def plots(out: Path, w: dict, sc: dict) -> list[str]:
     ax[1].bar(range(len(vals)), [1e3 * v for v in vals])
     ax[1].set_xticks(range(len(vals)))
     ax[1].set_xticklabels(labels, fontsize=8)
-    ax[1].set_ylabel("wall time per step [ms]")
+    ax[1].set_ylabel(f"{_measure(w)} per step [ms]")
     ax[1].set_title(f"hopper wedge, {w['cells']} cells")
     fig.tight_layout()
     fig.savefig(out / "perstep.png", dpi=110)
     plt.close(fig)
     names.append("perstep.png")
     return names
+
+
+def _measure(w: dict) -> str:
+    return "CPU time (user + system)" if w.get("measure") == "cpu" else "wall time"
 
 
 def _iters(s: dict) -> str:
@@ -334,8 +359,9 @@ def report(out: Path, w: dict, sc: dict | None) -> str:
         "## 1. Cost per step against interFoam (hopper wedge)",
         "",
         f"Hopper wedge, {w['cells']} cells ({w['cell'] * 1e3:g} mm), fixed step {DT:g} s, "
-        f"serial. Cost per step = (wall of {w['steps']} steps - wall of {w['steps'] // 4} "
-        f"steps) / {w['steps'] - w['steps'] // 4}, best of {w['repeats']}.",
+        f"serial. Cost per step = ({_measure(w)} of {w['steps']} steps - the same of "
+        f"{w['steps'] // 4} steps) / {w['steps'] - w['steps'] // 4}, best of {w['repeats']}, "
+        f"the configurations interleaved.",
         "",
         "| solver | per step [ms] | ratio to interFoam (glibc heap) | ratio to interFoam (same heap policy) | peak memory [MB] |",
         "|---|---|---|---|---|",
@@ -429,7 +455,7 @@ def main() -> None:
     ap.add_argument("out", type=Path)
     ap.add_argument("--cell", type=float, default=0.0025)
     ap.add_argument("--steps", type=int, default=2000)
-    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--no-scaling", action="store_true",
                     help="skip the 3D cell and parallel scaling (about 15 min)")
     ap.add_argument("--scale-cells", type=float, nargs="+",
@@ -438,6 +464,8 @@ def main() -> None:
     ap.add_argument("--reuse-wedge", action="store_true",
                     help="take part 1 and the species count from OUT/wedge.json of an "
                          "earlier run instead of measuring them again")
+    ap.add_argument("--reuse-scaling", action="store_true",
+                    help="take the 3D scaling from OUT/scaling.json of an earlier run")
     a = ap.parse_args()
     a.out = a.out.resolve()
     if a.reuse_wedge:
@@ -447,7 +475,9 @@ def main() -> None:
         w = wedge(a.out, a.cell, a.steps, a.repeats)
         (a.out / "wedge.json").write_text(json.dumps(w, indent=1))
     sc = None
-    if not a.no_scaling:
+    if a.reuse_scaling:
+        sc = json.loads((a.out / "scaling.json").read_text())
+    elif not a.no_scaling:
         from gsf import benchscale
         sc = benchscale.run(a.out, a.scale_cells, a.parallel_cell, benchscale.REF_CELL)
     text = report(a.out, w, sc)
