@@ -5,7 +5,7 @@ discharge rate (10-40 % discharged; the wedge's times 360/5), wall time and
 cells, the mass balance, and what only 3D can show: the spread of the
 fines fraction over eight azimuthal sectors of the cone at mid-discharge.
 
-Usage: /usr/bin/python3 -m gsf.hopper3dreport CASE3D WEDGECASE OUTDIR
+Usage: /usr/bin/python3 -m gsf.hopper3dreport CASE3D WEDGECASE OUTDIR [--cell-mm 5]
 """
 from __future__ import annotations
 
@@ -69,6 +69,8 @@ def main() -> None:
     ap.add_argument("case3d", type=Path)
     ap.add_argument("wedge", type=Path)
     ap.add_argument("out", type=Path)
+    ap.add_argument("--cell-mm", type=float, default=5.0,
+                    help="cell size of both runs, for the plot title [mm]")
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     res = {}
@@ -116,7 +118,7 @@ def main() -> None:
                       f"{r['rate_kg_s']:.3f} kg/s")
     ax.set_xlabel("fraction of the inventory discharged")
     ax.set_ylabel("fines mass fraction of the outflow")
-    ax.set_title("Short hopper, 5 mm cells: full 3D against the 5 degree wedge",
+    ax.set_title(f"Short hopper, {a.cell_mm:g} mm cells: full 3D against the 5 degree wedge",
                  fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
