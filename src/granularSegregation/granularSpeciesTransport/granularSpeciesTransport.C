@@ -755,17 +755,10 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         }
     }
 
-    // Solids in- and outflow per cell [m3] with the given face limiters;
-    // inflow either limited (useLamIn), with donors' limits only, or
-    // (raw) with no limiter at all
+    // Solids in- and outflow per cell [m3] with the face limiters; the
+    // inflow either limited too or (raw) as the unlimited fluxes bring it
     auto balance =
-        [&]
-        (
-            scalarField& in,
-            scalarField& out,
-            const bool useLamIn,
-            const bool raw = false
-        )
+        [&](scalarField& in, scalarField& out, const bool raw)
     {
         in = 0;
         out = 0;
@@ -778,7 +771,6 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
             }
             const scalarField& Fi = F[i];
             const scalarField& lf = lamI[i];
-            const scalarField& lo = lamOut[i].primitiveField();
 
             forAll(own, facei)
             {
@@ -789,12 +781,12 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
                 if (Ff > 0)
                 {
                     out[o] += lf[facei]*Ff;
-                    in[n] += (raw ? 1 : useLamIn ? lf[facei] : lo[o])*Ff;
+                    in[n] += (raw ? Ff : lf[facei]*Ff);
                 }
                 else
                 {
                     out[n] -= lf[facei]*Ff;
-                    in[o] -= (raw ? 1 : useLamIn ? lf[facei] : lo[n])*Ff;
+                    in[o] -= (raw ? Ff : lf[facei]*Ff);
                 }
             }
 
@@ -804,16 +796,6 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
                 const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
                 const scalarField& lp = lamB[i][patchi];
 
-                scalarField loN;
-                if (mesh.boundary()[patchi].coupled())
-                {
-                    loN = lamOut[i].boundaryField()[patchi].patchNeighbourField();
-                }
-                else
-                {
-                    loN.setSize(fc.size(), 1.0);
-                }
-
                 forAll(fc, j)
                 {
                     if (Fp[j] > 0)
@@ -822,8 +804,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
                     }
                     else
                     {
-                        in[fc[j]] -=
-                            (raw ? 1 : useLamIn ? lp[j] : loN[j])*Fp[j];
+                        in[fc[j]] -= (raw ? Fp[j] : lp[j]*Fp[j]);
                     }
                 }
             }
@@ -833,7 +814,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         out *= deltaT;
     };
 
-    scalarField in(nCells), out(nCells), inUnlim(nCells), outDummy(nCells);
+    scalarField in(nCells), out(nCells), inRaw(nCells), outDummy(nCells);
     const scalar tol = 1e-12;
     label nLimited = 0;
     bool converged = false;
@@ -841,7 +822,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     for (label iter = 0; iter <= nIter; ++iter)
     {
         faceLambdas(lamI, lamB);
-        balance(in, out, true);
+        balance(in, out, false);
 
         label nViolated = 0;
         forAll(li, celli)
@@ -915,15 +896,15 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
         // limited inflow as the reference a cell whose donors are limited
         // below its own limiter would still take in more than its room
         // (a 3D hopper mapped onto a finer mesh packed to fMax + 0.048 so)
-        balance(inUnlim, outDummy, false, true);
+        balance(inRaw, outDummy, true);
 
         forAll(li, celli)
         {
             const scalar room =
                 max((fCap - f[celli])*V[celli], scalar(0));
-            if (inUnlim[celli] > room)
+            if (inRaw[celli] > room)
             {
-                li[celli] = min(li[celli], room/inUnlim[celli]);
+                li[celli] = min(li[celli], room/inRaw[celli]);
             }
         }
         lamIn.correctBoundaryConditions();
@@ -940,7 +921,7 @@ Foam::label Foam::granularSpeciesTransport::limitDrift
     if (debug)
     {
         faceLambdas(lamI, lamB);
-        balance(in, out, true);
+        balance(in, out, false);
         scalar worst = -GREAT;
         forAll(li, celli)
         {
