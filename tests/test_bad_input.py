@@ -121,10 +121,10 @@ def test_wrong_dimensions(restarted_case):
     fails_cleanly(restarted_case, "granularProperties", "dimensions")
 
 
-@pytest.mark.parametrize("fmax", ["1.2", "0", "1"])
+@pytest.mark.parametrize("fmax", ["1.2", "0", "1.0000001"])
 def test_fmax_outside_unit_interval(restarted_case, fmax):
     set_props(restarted_case, props(fmax=fmax))
-    fails_cleanly(restarted_case, "granularProperties", "fMax", "in (0, 1)")
+    fails_cleanly(restarted_case, "granularProperties", "fMax", "in (0, 1]")
 
 
 def test_initial_fractions_above_fmax(restarted_case):

@@ -60,6 +60,7 @@ Description
 #include "bulkFlowModel.H"
 #include "heapPolicy.H"
 #include "runState.H"
+#include "burstCheck.H"
 #include "inputChecks.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -129,6 +130,10 @@ int main(int argc, char *argv[])
         runTime.controlDict().getOrDefault<scalar>("packingTolerance", 1e-4)
     );
 
+    // Material thrown out of the open top, or a runaway flow, stops the
+    // run before it writes (controlDict burstCheck {})
+    burstCheck burst(mesh, mixture);
+
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
@@ -191,6 +196,8 @@ int main(int argc, char *argv[])
         }
 
         #include "checkFinite.H"
+
+        burst.check(species, U, bulkFlow->solvesMomentum());
 
         if (runTime.writeTime())
         {

@@ -343,7 +343,8 @@ Foam::granularMixture::granularMixture(const fvMesh& mesh)
         );
     }
 
-    inputChecks::check(*this, "fMax", fMax_, inputChecks::range(0, 1, true, true));
+    // fMax 1: grains without a packing fraction (the dimensionless sandglass)
+    inputChecks::check(*this, "fMax", fMax_, inputChecks::range(0, 1, true));
     inputChecks::check
     (
         *this, "solidsThreshold", fThreshold_,

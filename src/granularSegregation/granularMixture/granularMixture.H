@@ -65,7 +65,7 @@ Usage
         \<name\>.rho| solids density [kg/m3], > 0             | yes |
         air.rho   | air density [kg/m3]                      | yes |
         air.mu    | air dynamic viscosity [Pa s]             | yes |
-        fMax      | maximum packing fraction, in (0, 1)      | yes |
+        fMax      | maximum packing fraction, in (0, 1]      | yes |
         solidsThreshold | f below which a cell counts as empty | no | 1e-3
         viscousStress | paper (eq. 1) or full (Newtonian deviatoric) | no | paper
     \endtable

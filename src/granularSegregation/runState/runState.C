@@ -190,6 +190,12 @@ void Foam::runState::setLastWritten(const Time& runTime)
 }
 
 
+const char* Foam::runState::lastWritten()
+{
+    return lastWritten_;
+}
+
+
 void Foam::runState::beginWrite(const Time& runTime)
 {
     const fileName dir(runTime.timePath()/"uniform");

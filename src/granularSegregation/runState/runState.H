@@ -68,6 +68,9 @@ void setStage(const Time& runTime, const char* stage);
 //- Record a complete write of the current time
 void setLastWritten(const Time& runTime);
 
+//- The last complete written time ("none in this run" before any)
+const char* lastWritten();
+
 //- Name of the in-progress marker of a time folder
 extern const char* const markerName;
 

@@ -149,10 +149,11 @@ void Foam::granularViscosityModels::muI::calc
 
         const scalar tau = mu(I[i])*pi;
 
-        // eta = min(tau/gammaDot, muMax) without dividing by zero
+        // eta = max(min(tau/gammaDot, muMax), muMin) without dividing by
+        // zero
         eta[i] =
             (tau < muMax_*gammaDot[i])
-          ? tau/gammaDot[i]
+          ? max(tau/gammaDot[i], muMin_)
           : muMax_;
     }
 }
@@ -204,6 +205,7 @@ Foam::granularViscosityModels::muI::muI
     I0_(readCoeff(coeffs_, "I0", 0.279, 0, true, 100)),
     muInf_(readCoeff(coeffs_, "muInf", 0, 0, false, 10)),
     muMax_(readCoeff(coeffs_, "muMax", 100, 0, true, 1e10)),
+    muMin_(readCoeff(coeffs_, "muMin", 0, 0, false, muMax_)),
     barkerGray_(false),
     alpha_(readCoeff(coeffs_, "alpha", 1.9, 0, true, 100)),
     I1_(0),
@@ -249,7 +251,8 @@ Foam::granularViscosityModels::muI::muI
         coeffs_,
         wordList
         ({
-            "mus", "mu2", "I0", "muInf", "muMax", "regularisation", "alpha",
+            "mus", "mu2", "I0", "muInf", "muMax", "muMin", "regularisation",
+            "alpha",
             "fDense", "pRef", "p", "U", "writeFields"
         }),
         inputChecks::strict()
@@ -278,7 +281,8 @@ Foam::granularViscosityModels::muI::muI
     }
 
     Info<< "    mu(I): mu_s " << mus_ << ", mu_2 " << mu2_ << ", I_0 " << I0_
-        << ", mu_inf " << muInf_ << ", cap " << muMax_ << " Pa s, fDense "
+        << ", mu_inf " << muInf_ << ", cap " << muMax_ << " Pa s, floor "
+        << muMin_ << " Pa s, fDense "
         << fDense_;
     if (barkerGray_)
     {

@@ -47,7 +47,11 @@ Description
     \f]
     (\f$\mu_\infty = 0\f$: the law of Jop et al.).  Where the shear rate
     vanishes the viscosity diverges; it is capped at \c muMax (a rigid-plastic
-    plug then creeps at \f$|\dot\gamma| \approx \mu_s p_s/\eta_{max}\f$).  With
+    plug then creeps at \f$|\dot\gamma| \approx \mu_s p_s/\eta_{max}\f$);
+    under confinement (\f$p_s > 0\f$) it is floored at \c muMin (default 0;
+    Lagree, Staron and Popinet 2011, J. Fluid Mech. 686, sec. 2.3.1, take
+    \f$\rho_s d\sqrt{g d}\f$, their silo code \f$\sqrt{d^3}\f$ in units of
+    g and rho_s), which bounds the viscous time step of the fastest zones.  With
     <tt>regularisation BarkerGray</tt> the low-I branch is replaced by
     \f$\mu = \sqrt{\alpha/\ln(A/I)}\f$ for \f$I < I_1\f$, which makes the
     incompressible equations well posed for all I up to the high-I limit set by
@@ -79,6 +83,7 @@ Usage
             muMax       100;        // [Pa s] cap for vanishing shear rate
             // optional
             muInf       0;          // high-I growth (Barker & Gray: 0.05)
+            muMin       0;          // [Pa s] floor where p_s > 0
             regularisation none;    // none | BarkerGray
             alpha       1.9;        // BarkerGray only
             fDense      0.3;        // f carrying the full stress (0.5 fMax)
@@ -132,6 +137,9 @@ class muI
 
         //- Viscosity cap [Pa s]
         scalar muMax_;
+
+        //- Viscosity floor under confinement [Pa s]
+        scalar muMin_;
 
         //- Barker-Gray partial regularisation
         bool barkerGray_;
