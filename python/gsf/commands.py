@@ -39,6 +39,7 @@ COMMANDS: dict[str, str] = {
     "tetconvergence": "gsf.studies.tetconvergence",
     "hopperconvergence": "gsf.studies.hopperconvergence",
     "segregation": "gsf.studies.segregation",
+    "silo": "gsf.studies.silo",
     # benchmark
     "bench": "gsf.bench.wedge",
     "benchscale": "gsf.bench.scale",

@@ -225,6 +225,28 @@ def build(root: Path, s: Sandglass) -> Case:
     return case
 
 
+#: The orifice's boundary conditions once it is closed (a no-slip wall)
+CLOSED = {
+    "U": "orifice { type noSlip; }",
+    "p_rgh": "orifice { type fixedFluxPressure; value uniform 0; }",
+    "f.grains": "orifice { type zeroGradient; }",
+}
+
+
+def close_orifice(case: Case, time: str) -> None:
+    """Close the orifice in the fields of a written time (the restart
+    point): the bed comes to rest on a floor without a hole."""
+    from gsf.case import dictedit
+
+    for name, entry in CLOSED.items():
+        path = case.root / time / name
+        text = path.read_text()
+        e = dictedit.find(text, "boundaryField/orifice")
+        if e is None:
+            raise KeyError(f"{path}: no boundaryField/orifice")
+        path.write_text(text[:e.start] + entry + text[e.end:])
+
+
 def rate(time: Sequence[float], volume: Sequence[float],
          sample: float = SAMPLE, t_end: float = T_END) -> tuple[float, np.ndarray, np.ndarray]:
     """The reference's Q: the largest -(V(t_k) - V(t_k-1))/sample over the

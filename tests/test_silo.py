@@ -1,0 +1,37 @@
+"""Issue 12's fast subset: the planar sandglass of Basilisk's mu(I) sandbox
+(gsf.case.sandglass; Staron, Lagrée and Popinet 2012) at 32 cells across
+the box, largest orifice of the reference (W = 0.547625, Q_ref = 1.723369
+at 128 cells).
+
+Measured (validation/silo/report.md): Q = 1.626, 5.7 % below the
+reference, steady to 0.1 % over the last second; with the `paper` stress
+(no transpose part) 1.811, 5.1 % above.  The bound, 7 %, is the measured
+error plus the spread of this VM's runs; the plateau, the mass balance
+and the bounds of f are checked as well.
+"""
+import numpy as np
+
+from gsf.case import sandglass as S
+
+W, QREF = S.REFERENCE[-1]
+
+
+def test_sandglass_rate_against_reference(case_dir):
+    s = S.Sandglass(W=W, n=32, max_delta_t=0.01, extra_solution={"n_outer": 3})
+    case = S.build(case_dir, s)
+    case.run("granularSegregationFoam", timeout=300)
+    d = case.read_table("postProcessing/discharge/0/granularDischarge.dat")
+    V = d["mass.grains"] / S.depth(case)
+    Q, tk, vk = S.rate(d["time"], V)
+    q = -np.diff(vk) / S.SAMPLE
+    err = Q / QREF - 1
+    print(f"Q {Q:.4f} against {QREF} ({100 * err:+.2f} %)")
+    assert abs(d["time"][-1] - S.T_END) < 1e-9
+    assert abs(err) < 0.07
+    # a steady discharge over the last second (t 3-4): no stick-slip
+    late = q[tk[1:] > 3.0]
+    assert late.max() - late.min() < 0.01 * Q
+    assert np.abs(d["balanceError"]).max() < 1e-9 * d["mass.grains"][0]
+    assert np.abs(d["outOther"]).max() < 1e-9 * d["mass.grains"][0]
+    f = case.read_field("f.grains")
+    assert f.min() > -1e-12 and f.max() < 1 + 1e-4
