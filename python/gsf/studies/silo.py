@@ -28,13 +28,16 @@ REF = dict(S.REFERENCE)
 
 
 def run_one(work: Path, W: float, n: int, outer: int, max_dt: float,
-            refine: float) -> dict:
-    tag = f"W{W:.6g}_n{n}_r{refine:g}_o{outer}_dt{max_dt:g}"
+            refine: float, **variant) -> dict:
+    """variant: other Sandglass fields (stress, mu_max, mu_min), in the
+    case's name."""
+    tag = f"W{W:.6g}_n{n}_r{refine:g}_o{outer}_dt{max_dt:g}" + "".join(
+        f"_{k}{v:g}" if isinstance(v, float) else f"_{k}{v}" for k, v in variant.items())
     root = work / tag
     if root.exists():
         shutil.rmtree(root)
     s = S.Sandglass(W=W, n=n, refine=refine, max_delta_t=max_dt,
-                    extra_solution={"n_outer": outer})
+                    extra_solution={"n_outer": outer}, **variant)
     case = S.build(root, s)
     t0 = time.time()
     proc = case.run("granularSegregationFoam", check=False, timeout=6 * 3600)
@@ -47,6 +50,7 @@ def run_one(work: Path, W: float, n: int, outer: int, max_dt: float,
     mass0 = d["mass.grains"][0]
     row = {
         "W": W, "n": n, "refine": refine, "nOuter": outer, "maxDeltaT": max_dt,
+        "stress": s.stress, "muMax": s.mu_max, "muMin": s.floor,
         "cells": int(f.size), "Q": Q, "Qref": REF.get(W, float("nan")),
         "relError": Q / REF[W] - 1 if W in REF else float("nan"),
         "tEnd": float(d["time"][-1]), "steps": int(len(d["time"])),
@@ -114,11 +118,12 @@ def exponent(W, Q) -> float:
     return float(np.polyfit(np.log(W), np.log(Q), 1)[0])
 
 
-def plot(out: Path, rows: list[dict]) -> None:
+def plot(out: Path, rows: list[dict], name: str = "sandglass") -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    one_orifice = len({r["W"] for r in rows}) == 1
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     rw, rq = zip(*S.REFERENCE)
     ax.loglog(rw, rq, "ks", mfc="none", label="Basilisk, 128 cells (reference)")
@@ -134,7 +139,8 @@ def plot(out: Path, rows: list[dict]) -> None:
     ax.legend(fontsize=8)
     ax.set_title("planar sandglass, mu(I), dimensionless", fontsize=10)
     fig.tight_layout()
-    fig.savefig(out / "sandglass.png", dpi=110)
+    if not one_orifice:      # Q(W) of a single orifice is no plot
+        fig.savefig(out / f"{name}.png", dpi=110)
     plt.close(fig)
 
     levels = sorted({(r["n"], r["refine"]) for r in rows})
@@ -158,7 +164,8 @@ def plot(out: Path, rows: list[dict]) -> None:
     axes[0][0].set_ylabel("-dV/dt over 0.05 (dotted: reference Q)")
     axes[0][0].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(out / "rates.png", dpi=110)
+    fig.savefig(out / ("rates.png" if name == "sandglass" else f"{name}_rates.png"),
+                dpi=110)
     plt.close(fig)
 
 
@@ -235,6 +242,15 @@ def main(argv: list[str] | None = None) -> int:
                          "part of the full stress needs 1e-3 at 128 cells)")
     ap.add_argument("--refine", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--stress", choices=["full", "paper"], default=None,
+                    help="viscousStress (default full, as the reference)")
+    ap.add_argument("--cap", type=float, default=None,
+                    help="muMax (default 1e4, as the reference)")
+    ap.add_argument("--mu-min", type=float, default=None,
+                    help="muMin (default sqrt(d^3), as the reference)")
+    ap.add_argument("--csv", default="sandglass",
+                    help="name of the CSV/PNG/JSON outputs (default sandglass: "
+                         "sandglass.csv, sandglass.png, rates.png, summary.json)")
     ap.add_argument("--arrest", nargs="*", type=float, default=[],
                     help="viscosity caps of the arrest study (closed orifice "
                          "after t = 1) on the meshes of --n; none: skipped")
@@ -255,10 +271,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"n {r['n']} cap {r['muMax']:g} t {r['time']:.2f}: KE {r['kineticEnergy']:.3e}, "
                   f"max speed {r['maxSpeedGrains']:.3e} (creep {r['creepSpeed']:.1e})")
         return 0
+    variant = {k: v for k, v in (("stress", a.stress), ("mu_max", a.cap),
+                                 ("mu_min", a.mu_min)) if v is not None}
     todo = [(W, n) for n in a.n for W in a.W]
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda wn: run_one(work, wn[0], wn[1], a.outer,
-                                              a.max_dt, a.refine), todo))
+                                              a.max_dt, a.refine, **variant), todo))
     for r in rows:
         print(f"W {r['W']:.6g} n {r['n']}: Q {r['Q']:.4f} (ref {r['Qref']:.4f}, "
               f"{100 * r['relError']:+.1f} %), {r['steps']} steps, {r['wallS']:.0f} s",
@@ -266,9 +284,10 @@ def main(argv: list[str] | None = None) -> int:
     csv_rows = [dict(r, case=str(Path(r["case"]).relative_to(a.out))
                      if Path(r["case"]).is_relative_to(a.out) else r["case"])
                 for r in rows]
-    write_csv(a.out / "sandglass.csv", csv_rows)
-    plot(a.out, rows)
-    (a.out / "summary.json").write_text(json.dumps(summary(rows), indent=2) + "\n")
+    write_csv(a.out / f"{a.csv}.csv", csv_rows)
+    plot(a.out, rows, a.csv)
+    if a.csv == "sandglass":
+        (a.out / "summary.json").write_text(json.dumps(summary(rows), indent=2) + "\n")
     return 0
 
 
