@@ -140,9 +140,6 @@ def block_mesh_dict(s: Sandglass) -> str:
                 f"    hex ({' '.join(map(str, v))}) ({ncx} 1 {nz}) "
                 f"simpleGrading ({gx:.12g} 1 {gz:.12g})")
 
-    def face(i0, i1, j0, j1, k0, k1):
-        return f"({vid(i0, j0, k0)} {vid(i1, j0, k0)} {vid(i1, j1, k1)} {vid(i0, j1, k1)})"
-
     nrow = len(rows)
     floor_wall = [f"({vid(i, 0, 0)} {vid(i, 1, 0)} {vid(i + 1, 1, 0)} {vid(i + 1, 0, 0)})"
                   for i in (0, 2)]
@@ -158,7 +155,6 @@ def block_mesh_dict(s: Sandglass) -> str:
         for i in range(3):
             fb.append(f"({vid(i, 0, k)} {vid(i + 1, 0, k)} {vid(i + 1, 0, k + 1)} {vid(i, 0, k + 1)})")
             fb.append(f"({vid(i, 1, k)} {vid(i, 1, k + 1)} {vid(i + 1, 1, k + 1)} {vid(i + 1, 1, k)})")
-    del face
     vtext = "\n".join(f"    ({x:.12g} {y:.12g} {z:.12g})" for x, y, z in verts)
     return (
         f"scale 1;\nvertices\n(\n{vtext}\n);\nblocks\n(\n" + "\n".join(blocks)

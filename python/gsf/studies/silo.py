@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import shutil
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -21,7 +20,6 @@ from pathlib import Path
 import numpy as np
 
 from gsf.case import sandglass as S
-from gsf.case.foamcase import Case
 from gsf.report import write_csv
 
 REF = dict(S.REFERENCE)
