@@ -40,6 +40,8 @@ COMMANDS: dict[str, str] = {
     "hopperconvergence": "gsf.studies.hopperconvergence",
     "segregation": "gsf.studies.segregation",
     "silo": "gsf.studies.silo",
+    # calibration
+    "demcalibrate": "gsf.demcalibrate.__main__",
     # benchmark
     "bench": "gsf.bench.wedge",
     "benchscale": "gsf.bench.scale",
