@@ -186,7 +186,8 @@ def main(argv=None) -> int:
            "chute": {}, "continuum": {"set": a.continuum},
            "cellWallTimeS": {r["cell"]: r["wallTimeS"] for r in done},
            "wallTimeS": float(sum(r["wallTimeS"] for r in done)),
-           "elapsedS": time.monotonic() - t0}
+           "elapsedS": None if a.post_only else time.monotonic() - t0,
+           "postOnly": a.post_only}
     for s in (sets if rows else []):
         ok = [r for r in rows if r["set"] == s and r["state"] == "steady"]
         cal["chute"][s] = {"steadyAngles": [r["angle"] for r in ok],
@@ -206,7 +207,7 @@ def main(argv=None) -> int:
         cal["wall"] = {k: w[k] for k in ("muW", "muWErr", "interval", "slipRatio",
                                          "sliding", "note", "loadPa", "speed",
                                          "particles", "wallTimeS")}
-    output.write_all(out, cal, rows)
+    output.write_all(out, cal, rows, [r for r in done if r["kind"] == "segregation"])
     if "wall" in cal:
         print(f"wall: mu_w {cal['wall']['muW']:.4g} {cal['wall']['interval']}")
     if "segregationSteadyWindow" in cal:

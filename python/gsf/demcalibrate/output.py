@@ -213,6 +213,8 @@ def report(out: Path, cal: dict, rows: list[dict]) -> None:
         if key not in cal:
             continue
         g = cal[key]
+        if key == "segregation":
+            how += "\n\n![separation](segregation_rise.png)"
         L += [f"## {title}", "", how, "",
               "| cell | angle | Cs | 95 % | CD | 95 % |", "|---|---|---|---|---|---|"]
         for r in g["perCell"]:
@@ -235,12 +237,37 @@ def report(out: Path, cal: dict, rows: list[dict]) -> None:
               f"{w['wallTimeS']:.0f} s.", ""]
     L += ["## Cost", "", "| cell | wall time (s) |", "|---|---|"]
     L += [f"| {k} | {v:.0f} |" for k, v in cal["cellWallTimeS"].items()]
+    run = ("the runs re-analysed (--post-only): the wall times are those of the runs"
+           if cal.get("postOnly") else f"elapsed {cal['elapsedS']:.0f} s")
     L += ["", f"Total {cal['wallTimeS']:.0f} s of cell wall time ({cal['jobs']} cell(s) "
-          f"at once, {cal['ranks']} rank(s) each; elapsed {cal['elapsedS']:.0f} s).", ""]
+          f"at once, {cal['ranks']} rank(s) each; {run}).", ""]
     (out / "report.md").write_text("\n".join(L))
 
 
-def write_all(out: Path, cal: dict, rows: list[dict]) -> None:
+def plot_rise(out: Path, rises: list[dict]) -> None:
+    """The separation of the centres of mass against time, the fitted part."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for k, r in enumerate(rises):
+        t = np.array(r["time"])
+        sep = np.array(r["separation"]) * 1e3
+        n = r["fitFrames"]
+        ax.plot(t, sep, ".", color=f"C{k}", ms=3, label=f"{r['angle']:g} deg")
+        ax.plot(t[:n], 1e3 * (r["separationIntercept"] + r["separationRate"] * t[:n]), "-",
+                color=f"C{k}",
+                lw=1, label=f"slope: Cs {r['Cs']:.3g}")
+    ax.set_xlabel("time after the tilt (s)")
+    ax.set_ylabel("z_large - z_small (mm)")
+    ax.set_title("segregation cells: centres of mass parting")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "segregation_rise.png", dpi=110)
+    plt.close(fig)
+
+
+def write_all(out: Path, cal: dict, rows: list[dict], rises: list[dict] = ()) -> None:
     slim = [{k: v for k, v in r.items() if k not in ("profile", "segregation")}
             for r in rows]
     cal = dict(cal, cells=slim)
@@ -249,4 +276,6 @@ def write_all(out: Path, cal: dict, rows: list[dict]) -> None:
     if rows:
         write_csv(out / "chute.csv", rows)
         plot(out, cal, rows)
+    if rises:
+        plot_rise(out, list(rises))
     report(out, cal, rows)

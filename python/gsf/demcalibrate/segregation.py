@@ -245,6 +245,7 @@ def analyse_rise(case: Path) -> dict | None:
            "D": D, "CD": D / (gmean * dbar ** 2),
            "CDHalves": [float(x / (gmean * dbar ** 2)) for x in halves],
            "meanShearRate": gmean, "separationRate": slope,
+           "separationIntercept": float(coef[1]),
            "fitFrames": nfit, "fitTime": float(tt[-1]), "layerDepth": float(h),
            "separation": sep.tolist(), "time": t.tolist(), "c0": c0}
     (case / "rise.json").write_text(json.dumps(res, indent=1))
