@@ -33,6 +33,7 @@ COMMANDS: dict[str, str] = {
     "rheology": "gsf.studies.rheology",
     "beverloo": "gsf.studies.beverloo",
     "muihopper": "gsf.studies.muihopper",
+    "blindhopper": "gsf.studies.blindhopper",
     "calibrate": "gsf.studies.calibrate",
     "hopper3dreport": "gsf.studies.hopper3dreport",
     "consistency": "gsf.studies.consistency",
