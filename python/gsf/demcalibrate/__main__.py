@@ -25,7 +25,9 @@ from gsf.demcalibrate.material import MaterialError, load
 
 
 def parse(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m gsf.demcalibrate",
+    # "gsf demcalibrate" through the gsf command, else the module's own name
+    prog = sys.argv[0] if sys.argv[0].startswith("gsf ") else "python3 -m gsf.demcalibrate"
+    ap = argparse.ArgumentParser(prog=prog,
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("material", help="material file (YAML or OpenFOAM dictionary)")
     ap.add_argument("out", nargs="?", help="output folder (not needed with --check)")
