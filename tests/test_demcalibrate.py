@@ -19,7 +19,6 @@ from gsf.demcalibrate import chute, fit
 from gsf.demcalibrate.material import MaterialError, load
 
 MATERIAL = PROJECT / "validation" / "demCalibration" / "material.yaml"
-REFERENCE = PROJECT / "validation" / "demCalibration" / "chute" / "calibration.json"
 
 FOAM_MATERIAL = """
 name blindHopper2mm4mm;

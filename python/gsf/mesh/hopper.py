@@ -64,8 +64,11 @@ class Hopper:
 FULL_SCALE = 360.0 / Hopper().slice_angle
 
 
-def block_mesh_dict(h: Hopper, nr: int, nz_cone: int, nz_cyl: int) -> str:
-    """blockMeshDict text of the wedge mesh: two collapsed-hex blocks."""
+def block_mesh_dict(h: Hopper, nr: int, nz_cone: int, nz_cyl: int,
+                    cone_grading: float = 1.0) -> str:
+    """blockMeshDict text of the wedge mesh: two collapsed-hex blocks;
+    cone_grading: blockMesh's expansion ratio (top cell / orifice cell) of
+    the cone block's axial cells."""
     t = math.radians(0.5 * h.slice_angle)
     c, s = math.cos(t), math.sin(t)
     r0 = 0.5 * h.orifice_diameter
@@ -87,7 +90,7 @@ vertices
 
 blocks
 (
-    hex (0 1 2 0 3 4 5 3) ({nr} 1 {nz_cone}) simpleGrading (1 1 1)
+    hex (0 1 2 0 3 4 5 3) ({nr} 1 {nz_cone}) simpleGrading (1 1 {cone_grading:.12g})
     hex (3 4 5 3 6 7 8 6) ({nr} 1 {nz_cyl}) simpleGrading (1 1 1)
 );
 
@@ -192,12 +195,35 @@ def cells_for(h: Hopper, dr: float) -> tuple[int, int, int]:
     return nr, max(2, round(h.cone_height / dr)), max(2, round(h.cylinder_height / dr))
 
 
-def write_wedge(case: Path, h: Hopper, cell_size: float) -> Path:
-    """Write the case's system/blockMeshDict of the wedge at a cell size."""
+def orifice_grading(height: float, cell_size: float, refine: float) -> tuple[int, float]:
+    """Axial cells and expansion ratio of a block of the given height whose
+    first cell (at the orifice) is cell_size / refine and whose cells grow
+    geometrically to cell_size at its top: the fewest cells for which the
+    first one is no larger than cell_size / refine."""
+    if refine < 1:
+        raise ValueError(f"orifice refinement {refine} < 1")
+    if refine == 1:
+        return max(2, round(height / cell_size)), 1.0
+    first = cell_size / refine
+    n = max(2, math.ceil(height / cell_size))
+    while True:
+        q = refine ** (1.0 / (n - 1))
+        dz0 = height * (q - 1) / (q ** n - 1)
+        if dz0 <= first * (1 + 1e-9):
+            return n, refine
+        n += 1
+
+
+def write_wedge(case: Path, h: Hopper, cell_size: float, refine: float = 1.0) -> Path:
+    """Write the case's system/blockMeshDict of the wedge at a cell size;
+    refine > 1: axial cells of the cone graded from cell_size / refine at
+    the orifice to cell_size at the top of the cone (the orifice's region
+    and its free-fall arch resolved, the cylinder unchanged)."""
     nr, nzc, nzy = cells_for(h, cell_size)
+    nzc, grading = orifice_grading(h.cone_height, cell_size, refine)
     out = Path(case) / "system" / "blockMeshDict"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(block_mesh_dict(h, nr, nzc, nzy))
+    out.write_text(block_mesh_dict(h, nr, nzc, nzy, grading))
     return out
 
 
@@ -210,6 +236,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--half-angle", type=float, default=30.0, help="cone half-angle [deg]")
     ap.add_argument("--slice-angle", type=float, default=5.0, help="wedge angle [deg]")
     ap.add_argument("--cell-size", type=float, default=0.005, help="target cell size [m]")
+    ap.add_argument("--refine-orifice", type=float, default=1.0, metavar="N",
+                    help="blockMesh wedge: axial cells of the cone graded from "
+                         "cell-size/N at the orifice to cell-size at its top")
     ap.add_argument("--gmsh", action="store_true",
                     help="write system/hopper.geo (unstructured) instead of blockMeshDict")
     ap.add_argument("--full3d", action="store_true",
@@ -218,6 +247,10 @@ def main(argv: list[str] | None = None) -> int:
 
     h = Hopper(args.cylinder_diameter, args.cylinder_height, args.orifice_diameter,
                args.half_angle, args.slice_angle)
+    if args.gmsh and args.refine_orifice != 1.0:
+        ap.error("--refine-orifice is for the blockMesh wedge (gmsh: set the cell size)")
+    if args.refine_orifice < 1.0:
+        ap.error(f"--refine-orifice {args.refine_orifice}: must be at least 1")
     if args.gmsh:
         out = args.case / "system" / "hopper.geo"
         out.parent.mkdir(parents=True, exist_ok=True)
@@ -225,9 +258,12 @@ def main(argv: list[str] | None = None) -> int:
                        else gmsh_geo(h, args.cell_size))
         print(f"{out}: cone height {h.cone_height:.4f} m, cell size {args.cell_size}")
         return 0
-    nr, nzc, nzy = cells_for(h, args.cell_size)
-    out = write_wedge(args.case, h, args.cell_size)
-    print(f"{out}: cone height {h.cone_height:.4f} m, cells {nr} x ({nzc} + {nzy})")
+    nr, _, nzy = cells_for(h, args.cell_size)
+    nzc, grading = orifice_grading(h.cone_height, args.cell_size, args.refine_orifice)
+    out = write_wedge(args.case, h, args.cell_size, args.refine_orifice)
+    print(f"{out}: cone height {h.cone_height:.4f} m, cells {nr} x ({nzc} + {nzy})"
+          + (f", cone graded {grading:g} (orifice cell {args.cell_size / grading:g} m)"
+             if grading != 1 else ""))
     return 0
 
 

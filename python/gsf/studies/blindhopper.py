@@ -34,7 +34,7 @@ intervals (at least mu_s and Cs), two at a time, and writes into OUT:
 - PNGs of the above.
 
 Usage: gsf blindhopper CALIBRATION_JSON OUT [--work DIR] [--cell 0.0025]
-       [--max-dt 1e-4] [--variants nominal musLow ...] [--jobs 2]
+       [--refine-orifice N] [--max-dt 1e-4] [--variants nominal musLow ...] [--jobs 2]
        [--post-only] [--prepare] [--reuse]
 """
 from __future__ import annotations
@@ -266,11 +266,12 @@ def case_header(loc: str, obj: str) -> str:
             f"    object      {obj};\n}}\n\n")
 
 
-def run(case: Path, cell: float) -> float:
-    """./Allrun -cell CELL in the case; its wall time [s]."""
+def run(case: Path, cell: float, refine: float = 1.0) -> float:
+    """./Allrun -cell CELL [-refineOrifice N] in the case; its wall time [s]."""
     t0 = time.perf_counter()
+    opts = ["-cell", f"{cell:g}"] + (["-refineOrifice", f"{refine:g}"] if refine != 1 else [])
     with open(case / "log.Allrun", "w") as log:
-        proc = subprocess.run(["./Allrun", "-cell", f"{cell:g}"], cwd=case,
+        proc = subprocess.run(["./Allrun", *opts], cwd=case,
                               env=dict(foam_env(), PWD=str(case)),
                               stdout=log, stderr=subprocess.STDOUT)
     wall = time.perf_counter() - t0
@@ -474,6 +475,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("out", type=Path, help="output folder (the CSVs, PNGs, summary.json)")
     ap.add_argument("--work", type=Path, default=None, help="cases (default OUT/runs)")
     ap.add_argument("--cell", type=float, default=0.0025, help="cell size [m]")
+    ap.add_argument("--refine-orifice", type=float, default=1.0, metavar="N",
+                    help="the cone's axial cells graded from CELL/N at the orifice "
+                         "(tutorials/shortHopper6040 -refineOrifice)")
     ap.add_argument("--max-dt", type=float, default=1e-4,
                     help="maxDeltaT [s]: below 0.25 rho dx^2/eta of the flowing zone "
                          "(validation/silo/report.md)")
@@ -497,8 +501,11 @@ def main(argv: list[str] | None = None) -> int:
     vals, todo = {}, []
     for v in a.variants:
         vals[v] = variant_values(coef, v)
-        key = json.dumps({"values": vals[v], "cell": a.cell, "maxDeltaT": a.max_dt,
-                          "muMax": a.mu_max}, sort_keys=True)
+        inputs = {"values": vals[v], "cell": a.cell, "maxDeltaT": a.max_dt,
+                  "muMax": a.mu_max}
+        if a.refine_orifice != 1:
+            inputs["refineOrifice"] = a.refine_orifice
+        key = json.dumps(inputs, sort_keys=True)
         done = work / v / "wallTime"
         stamp = work / v / "inputs.json"
         if a.post_only or (a.reuse and done.exists() and stamp.exists()
@@ -514,7 +521,7 @@ def main(argv: list[str] | None = None) -> int:
         t0 = time.perf_counter()
 
         def one(v):
-            w = run(work / v, a.cell)
+            w = run(work / v, a.cell, a.refine_orifice)
             print(f"  {v}: {w:.0f} s", flush=True)
             return w
 
