@@ -55,7 +55,7 @@ from gsf.case.foamcase import PROJECT, Case, copy_inputs, foam_env
 from gsf.demcalibrate import material as materials
 from gsf.mesh.hopper import FULL_SCALE, Hopper
 from gsf.post.discharge import measured_rate, read_discharge, segregation_in_time
-from gsf.post.paper2002 import segregation_in_space, surface_profiles
+from gsf.post.paper2002 import segregation_in_space, surface_profiles, write_csv
 
 TUTORIAL = PROJECT / "tutorials" / "shortHopper6040"
 
@@ -209,7 +209,7 @@ def prepare(dst: Path, coef: dict, variant: str, cell: float, max_dt: float,
     coefficients."""
     vals = variant_values(coef, variant)
     mat = coef["material"]
-    case = copy_inputs(TUTORIAL, dst)
+    copy_inputs(TUTORIAL, dst)
     fill = float(coef["fill"])
     fmax = max(0.6, round(fill + 0.005, 3))
     vf = mat.volume_fractions()
@@ -315,7 +315,7 @@ def analyse(case_dir: Path, coef: dict, fill: float) -> dict:
     fines = min(mat.species, key=lambda s: s.diameter).name
     names = [s.name for s in mat.species]
     x, y = segregation_in_time(table, fines, 20)
-    _, xs, cols = segregation_in_space(table, bins=20)
+    _, _, cols = segregation_in_space(table, bins=20)
     case = Case(case_dir)
     rc, profiles = surface_profiles(case, Hopper(), nbins=10, threshold=0.5 * fill)
 
@@ -336,13 +336,6 @@ def analyse(case_dir: Path, coef: dict, fill: float) -> dict:
         "maxBalanceError": float(np.abs(table["balanceError"]).max()),
         "minSpecies": lo, "maxSolids": hi,
     }
-
-
-def write_csv(path: Path, header: str, rows) -> None:
-    with path.open("w") as fh:
-        fh.write(header + "\n")
-        for row in rows:
-            fh.write(",".join(f"{v:.6g}" for v in row) + "\n")
 
 
 def envelope(arrays: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
