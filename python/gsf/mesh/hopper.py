@@ -219,7 +219,7 @@ def write_wedge(case: Path, h: Hopper, cell_size: float, refine: float = 1.0) ->
     refine > 1: axial cells of the cone graded from cell_size / refine at
     the orifice to cell_size at the top of the cone (the orifice's region
     and its free-fall arch resolved, the cylinder unchanged)."""
-    nr, nzc, nzy = cells_for(h, cell_size)
+    nr, _, nzy = cells_for(h, cell_size)
     nzc, grading = orifice_grading(h.cone_height, cell_size, refine)
     out = Path(case) / "system" / "blockMeshDict"
     out.parent.mkdir(parents=True, exist_ok=True)
