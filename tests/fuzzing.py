@@ -266,11 +266,21 @@ def mutations() -> list[Mutation]:
     for key, vals in (("nLimiterIter", ["-1"]), ("nDriftLimiterIter", ["-1"]),
                       ("cAlpha", ["-1", "1e300"]), ("fCompression", ["0", "2"]),
                       ("maxSubCycleCo", ["0", "-1"]), ("maxSubCycles", ["0"]),
-                      ("tolerance", ["0", "-1"])):
+                      ("tolerance", ["0", "-1"]), ("nSpeciesCorr", ["0"]),
+                      ("nDriftCorr", ["-1"]), ("crankNicolson", ["-1", "2"])):
         for v in vals:
             add(f"f solver {key} {v}", FS, set_(FS, f"{F}/{key}", v), "error", key,
                 fast=(key in ("cAlpha", "fCompression") and v == vals[0]))
     add("cAlpha 0", FS, set_(FS, f"{F}/cAlpha", "0"), "valid")
+    # the semi-implicit transport
+    add("f solver MULESCorr maybe", FS, set_(FS, f"{F}/MULESCorr", "maybe"), "error",
+        "MULESCorr")
+    add("f solver MULESCorr yes", FS, set_(FS, f"{F}/MULESCorr", "yes"), "valid", fast=True)
+    for sub, key in (("solver PCG;", "solver"), ("relTol 0.1;", "relTol"),
+                     ("tolerance 1e-3;", "tolerance")):
+        add(f"f solver semiImplicitSolver {sub}", FS,
+            set_(FS, f"{F}/MULESCorr", "yes; semiImplicitSolver { %s }" % sub[:-1]),
+            "error", key, "semiImplicitSolver", fast=(key == "solver"))
     for key, vals in (("tolerance", ["0", "-1"]), ("relTol", ["-1", "1"])):
         for v in vals:
             add(f"U {key} {v}", FS, set_(FS, f'solvers/"U.*"/{key}', v), "error", key,

@@ -54,8 +54,14 @@ SCHEMES = {"upwind": ("Gauss upwind", 0.0), "vanLeer": ("Gauss vanLeer", 0.0),
            "vanLeer+compression": ("Gauss vanLeer", 1.0),
            "central": ("Gauss linear", 0.0)}
 DEFAULT_SCHEME = "limitedCubic"  # the tutorials' div(phi,f) since issue 19
-COURANT = {"0.25": (0.25, 1.0), "0.5": (0.5, 1.0), "1": (1.0, 1.0),
-           "2": (2.0, 1.0), "2, no sub-cycling": (2.0, 1e9)}
+# Courant setting: (maxCo = maxSpeciesCo, maxSubCycleCo or None, MULESCorr)
+COURANT = {"0.25": (0.25, 1.0, False), "0.5": (0.5, 1.0, False),
+           "1": (1.0, 1.0, False), "2": (2.0, 1.0, False),
+           "2, no sub-cycling": (2.0, 1e9, False),
+           "2, semi-implicit": (2.0, None, True),
+           "5, semi-implicit": (5.0, None, True),
+           "10, semi-implicit": (10.0, None, True)}
+REFERENCE_CO = "0.25"  # the answer the others are compared with
 SCENES = ("pocket", "step", "emptying", "stagnation")
 POCKET = 0.5
 
@@ -86,6 +92,7 @@ class Result:
     noNewExtrema: bool
     conserved: bool
     widthCells: float
+    changeToReference: float
     minF: float
     maxFminusFMax: float
     massError: float
@@ -105,16 +112,23 @@ def scene_fields(scene: str, C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.full(n, 0.25), np.full(n, 0.25)
 
 
-def build(root: Path, mesh: str, scene: str, scheme: str, courant: str) -> Case:
+def build(root: Path, mesh: str, scene: str, scheme: str, courant: str,
+          rate: float | None = None) -> Case:
+    """The case of one run.  rate: the largest species Courant number per
+    unit time step of the reference run [1/s]; the first step is then
+    maxCo/rate (else 1e-5 s, damped growth to maxCo)."""
     case = V.fresh(root)
     f_scheme, c_alpha = SCHEMES[scheme]
-    co, sub = COURANT[courant]
+    co, sub, semi = COURANT[courant]
     end = 0.5 * L / U
-    setup_system(case, end, 1e-5, frozen=False, adjust=True, max_co=co,
+    dt0 = co / rate if rate else 1e-5
+    setup_system(case, end, dt0, frozen=False, adjust=True, max_co=co,
                  f_scheme=f_scheme, c_alpha=c_alpha, write_interval=end)
     sol = case.root / "system" / "fvSolution"
+    extra = (f"\n        maxSubCycleCo {sub:g};" if sub is not None else "") + \
+        ("\n        MULESCorr yes;" if semi else "")
     sol.write_text(sol.read_text().replace(
-        "nDriftLimiterIter 30;", f"nDriftLimiterIter 30;\n        maxSubCycleCo {sub:g};", 1))
+        "nDriftLimiterIter 30;", "nDriftLimiterIter 30;" + extra, 1))
     write_granular(case, segregation=_SEG[scene], f_max=F_MAX, extra=V.prescribed(
         "        profile cellular;\n        origin (0 0 0);\n"
         "        axis (0 -1 0);\n        direction (1 0 0);\n"
@@ -144,6 +158,37 @@ def contour_length() -> float:
         pts.append(0.5 * L + lo * d)
     p = np.array(pts)
     return float(np.sum(np.hypot(*np.diff(p, axis=0).T)))
+
+
+_CO = re.compile(r"^Species Courant number max: (\S+)")
+_DT = re.compile(r"^deltaT = (\S+)")
+
+
+def courant_rate(case: Case, dt0: float) -> float:
+    """Largest species Courant number per unit time step over a run [1/s],
+    from its log (each Courant number is printed for the step before)."""
+    dt, rate = dt0, 0.0
+    with open(case.root / "log.granularSegregationFoam") as fh:
+        for line in fh:
+            m = _CO.match(line)
+            if m:
+                rate = max(rate, float(m.group(1)) / dt)
+                continue
+            m = _DT.match(line)
+            if m:
+                dt = float(m.group(1))
+    return rate
+
+
+def answer_change(case: Case, ref: Case) -> float:
+    """Volume-weighted L1 change of the final fines field against the
+    reference run, relative to the fines inventory."""
+    try:
+        f, g = case.read_field("f.fines"), ref.read_field("f.fines")
+    except (OSError, ValueError):
+        return float("nan")
+    v = ref.cell_volumes()
+    return float(np.sum(np.abs(f - g) * v) / np.sum(np.abs(g) * v))
 
 
 _FATAL = re.compile(r"--> FOAM FATAL (?:IO )?ERROR:?\s*\n(.*?)\n\s*\n", re.S)
@@ -192,7 +237,7 @@ def classify(case: Case, mesh: str, scene: str, scheme: str, courant: str,
         bounded=bool(finite and mins >= -1e-12 and over <= 1e-9),
         noNewExtrema=bool(finite and not new_ext) if scene in ("pocket", "step") else True,
         conserved=bool(finite and mass <= 1e-10),
-        widthCells=width, minF=float(mins), maxFminusFMax=float(over),
+        widthCells=width, changeToReference=float("nan"), minF=float(mins), maxFminusFMax=float(over),
         massError=float(mass), steps=steps, wall=wall, message=msg)
 
 
@@ -301,6 +346,8 @@ def main() -> None:
     ap.add_argument("--meshes", nargs="*", default=list(MESH_N), choices=list(MESH_N))
     ap.add_argument("--scenes", nargs="*", default=list(SCENES), choices=list(SCENES))
     ap.add_argument("--schemes", nargs="*", default=list(SCHEMES), choices=list(SCHEMES))
+    ap.add_argument("--courants", nargs="*", default=list(COURANT), choices=list(COURANT),
+                    help="Courant settings (the reference %s always runs)" % REFERENCE_CO)
     ap.add_argument("--work", type=Path, default=None)
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
@@ -311,19 +358,33 @@ def main() -> None:
     for mesh in a.meshes:
         for scene in a.scenes:
             for scheme in a.schemes:
-                for courant in COURANT:
+                # The reference first: its Courant rate sets the first step
+                # of the others, so that they run at their Courant number
+                # from the start
+                order = [REFERENCE_CO] + [c for c in a.courants if c != REFERENCE_CO]
+                ref, rate = None, None
+                for courant in order:
                     tag = re.sub(r"[^A-Za-z0-9.]+", "", f"{mesh}_{scene}_{scheme}_{courant}")
-                    case = build(work / tag, mesh, scene, scheme, courant)
+                    case = build(work / tag, mesh, scene, scheme, courant, rate)
                     t1 = time.perf_counter()
                     proc = case.run("granularSegregationFoam", check=False)
                     wall = time.perf_counter() - t1
                     r = classify(case, mesh, scene, scheme, courant, wall,
                                  proc.returncode, clen)
+                    if ref is None:
+                        ref, rate = case, courant_rate(case, 1e-5)
+                    elif r.finished:
+                        r.changeToReference = answer_change(case, ref)
                     results.append(r)
                     print(f"{mesh:7s} {scene:10s} {scheme:20s} Co {courant:18s} "
                           f"grade {grade(r)} width {r.widthCells:.2f} "
+                          f"change {r.changeToReference:.1e} "
                           f"min {r.minF:.1e} over {r.maxFminusFMax:.1e} "
-                          f"mass {r.massError:.1e} {r.message}", flush=True)
+                          f"mass {r.massError:.1e} steps {r.steps} {r.message}",
+                          flush=True)
+    results.sort(key=lambda r: (a.meshes.index(r.mesh), a.scenes.index(r.scene),
+                                a.schemes.index(r.scheme), list(COURANT).index(r.courant)))
+    a.courants = [c for c in COURANT if c in a.courants or c == REFERENCE_CO]
     with open(a.out / "stability.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(asdict(results[0])))
         w.writeheader()

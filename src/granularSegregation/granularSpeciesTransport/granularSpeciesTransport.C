@@ -98,6 +98,11 @@ Foam::granularSpeciesTransport::controls::controls
     fCompression(fMax),
     maxSubCycleCo(1),
     maxSubCycles(100),
+    semiImplicit(false),
+    crankNicolson(0),
+    nSpeciesCorr(1),
+    nDriftCorr(3),
+    semiImplicitSolver(),
     limiter(mesh.solverDict(fieldName)),
     driftScheme
     (
@@ -109,9 +114,92 @@ Foam::granularSpeciesTransport::controls::controls
     nLimiterIter = dict.getOrDefault<label>("nLimiterIter", nLimiterIter);
     cAlpha = dict.getOrDefault<scalar>("cAlpha", cAlpha);
     fCompression = dict.getOrDefault<scalar>("fCompression", fCompression);
-    maxSubCycleCo = dict.getOrDefault<scalar>("maxSubCycleCo", maxSubCycleCo);
+    semiImplicit = dict.getOrDefault<bool>("MULESCorr", semiImplicit);
+    nDriftCorr = dict.getOrDefault<label>("nDriftCorr", nDriftCorr);
+    nSpeciesCorr = dict.getOrDefault<label>("nSpeciesCorr", nSpeciesCorr);
+    crankNicolson =
+        dict.getOrDefault<scalar>("crankNicolson", crankNicolson);
     maxSubCycles = dict.getOrDefault<label>("maxSubCycles", maxSubCycles);
 
+    // Semi-implicit: bounded at any step, sub-cycled only on request
+    const bool subCycleGiven = dict.found("maxSubCycleCo");
+    maxSubCycleCo = dict.getOrDefault<scalar>("maxSubCycleCo", maxSubCycleCo);
+    if (semiImplicit && !subCycleGiven)
+    {
+        maxSubCycleCo = GREAT;
+    }
+
+    if (semiImplicit)
+    {
+        semiImplicitSolver.set("solver", word("PBiCGStab"));
+        semiImplicitSolver.set("preconditioner", word("DILU"));
+        semiImplicitSolver.set
+        (
+            "tolerance",
+            dict.getOrDefault<scalar>("tolerance", 1e-12)
+        );
+        semiImplicitSolver.set("relTol", scalar(0));
+        semiImplicitSolver.merge(dict.subOrEmptyDict("semiImplicitSolver"));
+
+        // A bad value: the error names the dictionary it came from
+        const dictionary& sub = dict.subOrEmptyDict("semiImplicitSolver");
+        const bool inSub = dict.isDict("semiImplicitSolver");
+
+        const scalar tol = semiImplicitSolver.get<scalar>("tolerance");
+        if (!(tol > 0 && tol <= 1e-6))
+        {
+            badControl
+            (
+                inSub && sub.found("tolerance") ? sub : dict,
+                "tolerance",
+                "in (0, 1e-6] with MULESCorr yes (the species' bounds and"
+                " mass are kept to it)",
+                tol
+            );
+        }
+        const word solverType(semiImplicitSolver.get<word>("solver"));
+        const auto& table = *lduMatrix::solver::asymMatrixConstructorTablePtr_;
+        if (!table.found(solverType))
+        {
+            std::string valid;
+            for (const word& w : table.sortedToc())
+            {
+                valid += (valid.empty() ? "" : ", ") + w;
+            }
+            badControl
+            (
+                sub,
+                "solver",
+                "an asymmetric matrix solver (" + valid + ")",
+                solverType
+            );
+        }
+
+        const scalar relTol = semiImplicitSolver.get<scalar>("relTol");
+        if (relTol != 0)
+        {
+            badControl
+            (
+                sub,
+                "relTol",
+                "0 (a relative tolerance would leave the species unbounded)",
+                relTol
+            );
+        }
+    }
+
+    if (!(crankNicolson >= 0 && crankNicolson <= 1))
+    {
+        badControl(dict, "crankNicolson", "in [0, 1]", crankNicolson);
+    }
+    if (nSpeciesCorr < 1)
+    {
+        badControl(dict, "nSpeciesCorr", ">= 1", nSpeciesCorr);
+    }
+    if (nDriftCorr < 0)
+    {
+        badControl(dict, "nDriftCorr", ">= 0", nDriftCorr);
+    }
     if (nLimiterIter < 0)
     {
         badControl(dict, "nLimiterIter", ">= 0", nLimiterIter);
@@ -124,7 +212,7 @@ Foam::granularSpeciesTransport::controls::controls
     {
         badControl(dict, "fCompression", "in (0, fMax = " + Foam::name(fMax) + "]", fCompression);
     }
-    if (!(maxSubCycleCo > 0 && maxSubCycleCo < GREAT))
+    if (subCycleGiven && !(maxSubCycleCo > 0 && maxSubCycleCo < GREAT))
     {
         badControl(dict, "maxSubCycleCo", "> 0 and finite", maxSubCycleCo);
     }

@@ -76,6 +76,34 @@ Description
     to 1.  Above maxSubCycleCo (default 1) the transport is sub-cycled, with
     a warning; alphaPhi is then the average over the sub-steps.
 
+    Semi-implicit option (MULESCorr yes, granularSpeciesTransportSemiImplicit.C),
+    after interFoam's semi-implicit MULES, for species Courant numbers above 1
+    without sub-cycling:
+    - advection: each species is predicted from the implicit upwind equation
+      (Euler, an M-matrix for any step: f_i >= 0, and f <= fMax where phi is
+      divergence free), applied in flux form with the matrix's face fluxes;
+      the high-order corrections of the species and air are limited against
+      the predicted fields by MULES::limitCorr (local extrema, bounds
+      [0, fMax] and [1 - fMax, 1]), MULES::limitSum and the packing limiter,
+      nSpeciesCorr times (each from the corrected fields).  Their face values
+      are theta f_new + (1 - theta) f_old, theta = 1/(1 + crankNicolson)
+      (0, the default: backward Euler as interFoam's MULESCorr; 1: centred);
+    - drift: the drift flux phiDrift_i f_i enters the diffusion matrix as
+      implicit upwind convection (column diagonally dominant: f_i >= 0 for
+      any step) with its high-order correction deferred (evaluated on the
+      latest iterate), so that a steady state is the explicit scheme's
+      whatever the step; nDriftCorr re-solves update the correction and
+      scale the drift by the packing limiter's factors where it acted, and
+      the packing limiter bounds the applied fluxes.  The fluxes of the
+      flux-form models (shearRateSegregation, shearRateDiffusion,
+      grayThornton) stay explicit, bounded by the packing limiter only.
+    The matrices are asymmetric: they are solved with the sub-dictionary
+    semiImplicitSolver of the species' solver entry (default PBiCGStab, DILU,
+    the species' tolerance, relTol 0).  The MULES corrections are limited
+    more strongly as the step grows, so a transient front tends to the
+    first-order implicit one: accuracy against the step is measured in
+    validation/stability (report.md, "Semi-implicit transport").
+
     Sources of fvOptions for a species field (e.g. scalarFieldSource, used
     by the manufactured solutions of validation/verification) enter the
     implicit diffusion solve, so that a steady solution does not depend on
@@ -100,7 +128,19 @@ Usage
             fCompression    0.6;        // solids fraction of a full bed
             nDriftLimiterIter 20;       // packing limiter
             maxSubCycleCo   1;          // sub-cycle above this Courant no.
+                                        // (semi-implicit: no default)
             maxSubCycles    100;        // more is a fatal error
+            MULESCorr       no;         // semi-implicit transport
+            nSpeciesCorr    1;          // its advection corrections
+            crankNicolson   0;          // their off-centring (0: Euler)
+            nDriftCorr      3;          // its drift re-solves
+            semiImplicitSolver          // its asymmetric matrices
+            {
+                solver          PBiCGStab;
+                preconditioner  DILU;
+                tolerance       1e-12;  // default: the species' tolerance
+                relTol          0;
+            }
         }
     }
     \endverbatim
@@ -109,6 +149,7 @@ SourceFiles
     granularSpeciesTransport.C
     granularSpeciesTransportAdvect.C
     granularSpeciesTransportDrift.C
+    granularSpeciesTransportSemiImplicit.C
     granularSpeciesTransportSolve.C
     solidsCompression.C
 
@@ -120,6 +161,7 @@ SourceFiles
 #include "granularMixture.H"
 #include "segregationFlux.H"
 #include "packingLimiter.H"
+#include "fvMatrices.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -152,6 +194,31 @@ public:
         //- Most sub-cycles of a step (more: the time step is far above
         //- the transport's limit, a fatal error)
         label maxSubCycles;
+
+        //- Semi-implicit transport (MULESCorr, as interFoam): implicit
+        //- upwind predictors of advection and drift, then the explicit
+        //- high-order corrections limited by MULES and the packing limiter;
+        //- bounded at any species Courant number, no sub-cycling unless
+        //- maxSubCycleCo is given
+        bool semiImplicit;
+
+        //- Semi-implicit: off-centring of the high-order corrections'
+        //- face values, as OpenFOAM's CrankNicolson ddt scheme (1: centred,
+        //- second order in time; 0: backward Euler, interFoam's MULESCorr)
+        scalar crankNicolson;
+
+        //- Semi-implicit advection: limited high-order corrections, each
+        //- from the corrected fields (interFoam's nAlphaCorr)
+        label nSpeciesCorr;
+
+        //- Semi-implicit drift: re-solves with the drift scaled by the
+        //- packing limiter's factors (0: the limiter only)
+        label nDriftCorr;
+
+        //- Solver of the asymmetric species matrices of the semi-implicit
+        //- transport (sub-dictionary semiImplicitSolver; PBiCGStab with
+        //- DILU, the species' tolerance, relTol 0 by default)
+        dictionary semiImplicitSolver;
 
         //- Packing limiter controls (nDriftLimiterIter)
         packingLimiter::control limiter;
@@ -217,6 +284,52 @@ private:
 
             //- Bulk advection stage over deltaT
             void advect(const scalar deltaT);
+
+            //- Semi-implicit bulk advection over deltaT: the implicit
+            //- upwind predictor of each species, then nSpeciesCorr limited
+            //- high-order corrections (granularSpeciesTransportSemiImplicit.C)
+            void advectSemiImplicit(const scalar deltaT);
+
+            //- High-order advective fluxes (scheme div(phi,f), plus the
+            //- free-surface compression) of the species fields fs and air
+            //- (last); zero for absent species (granularSpeciesTransportAdvect.C)
+            PtrList<surfaceScalarField> highOrderFluxes
+            (
+                const UPtrList<const volScalarField>& fs,
+                const volScalarField& air
+            ) const;
+
+            //- Semi-implicit drift's predictor matrix term: implicit upwind
+            //- convection of fi by the drift flux phiD
+            //- (granularSpeciesTransportSemiImplicit.C)
+            tmp<fvScalarMatrix> driftMatrix
+            (
+                const surfaceScalarField& phiD,
+                const volScalarField& fi
+            ) const;
+
+            //- Semi-implicit drift and diffusion of the species with a
+            //- drift flux phiDs (the others: not set), adding to F (their
+            //- explicit flux-form part); limited by the packing limiter,
+            //- with up to nDriftCorr re-solves in which the drift is scaled
+            //- by the limiter's factors (granularSpeciesTransportSemiImplicit.C)
+            packingLimiter::result semiImplicitDrift
+            (
+                PtrList<surfaceScalarField>& F,
+                const PtrList<surfaceScalarField>& phiDs,
+                const PtrList<scalarField>& sources,
+                const surfaceScalarField& bed,
+                const scalar deltaT
+            );
+
+            //- High-order drift flux of fi by phiD: the scheme
+            //- div(phiDrift,f) of fvSchemes, limitedCubic 1 if there is
+            //- none (granularSpeciesTransportSemiImplicit.C)
+            tmp<surfaceScalarField> driftFlux
+            (
+                const surfaceScalarField& phiD,
+                const volScalarField& fi
+            ) const;
 
             //- Drift and diffusion stage over deltaT
             void driftAndDiffuse(const scalar deltaT);

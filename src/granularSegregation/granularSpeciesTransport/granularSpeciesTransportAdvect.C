@@ -39,34 +39,14 @@ Description
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-void Foam::granularSpeciesTransport::advect(const scalar deltaT)
+Foam::PtrList<Foam::surfaceScalarField>
+Foam::granularSpeciesTransport::highOrderFluxes
+(
+    const UPtrList<const volScalarField>& fs,
+    const volScalarField& air
+) const
 {
     const label N = mixture_.nSpecies();
-    PtrList<volScalarField>& fs = mixture_.fs();
-    const scalar fMax = mixture_.fMax();
-    const scalar rDeltaT = 1.0/deltaT;
-
-    // Boundary values for the current flux: inletOutlet switches on the sign
-    // of phi, which the pressure corrector changed since the last step.
-    // With stale values an orifice face that turned to outflow would let no
-    // material out and pack its cell.
-    forAll(fs, i)
-    {
-        fs[i].correctBoundaryConditions();
-    }
-    mixture_.correctDensity();
-    findPresent();
-
-    correctAir();
-
-    // The state this (sub-)step starts from, for MULES and the upwind
-    // update: the old-time fields (equal to the current ones at the start
-    // of a time step; the start of the sub-cycle otherwise)
-    air_.oldTime().primitiveFieldRef() = air_.primitiveField();
-    forAll(fs, i)
-    {
-        fs[i].oldTime().primitiveFieldRef() = fs[i].primitiveField();
-    }
 
     const word fScheme("div(phi,f)");
     const word rScheme("div(phirb,f)");
@@ -93,7 +73,7 @@ void Foam::granularSpeciesTransport::advect(const scalar deltaT)
     corrs.set
     (
         N,
-        new surfaceScalarField("phiCorr.air", fvc::flux(phi_, air_, fScheme))
+        new surfaceScalarField("phiCorr.air", fvc::flux(phi_, air, fScheme))
     );
 
     // Free-surface compression of the total solids (interFoam's cAlpha),
@@ -123,6 +103,54 @@ void Foam::granularSpeciesTransport::advect(const scalar deltaT)
             corrs[N] -= tc;
         }
     }
+
+    return corrs;
+}
+
+
+void Foam::granularSpeciesTransport::advect(const scalar deltaT)
+{
+    const label N = mixture_.nSpecies();
+    PtrList<volScalarField>& fs = mixture_.fs();
+    const scalar fMax = mixture_.fMax();
+    const scalar rDeltaT = 1.0/deltaT;
+
+    // Boundary values for the current flux: inletOutlet switches on the sign
+    // of phi, which the pressure corrector changed since the last step.
+    // With stale values an orifice face that turned to outflow would let no
+    // material out and pack its cell.
+    forAll(fs, i)
+    {
+        fs[i].correctBoundaryConditions();
+    }
+    mixture_.correctDensity();
+    findPresent();
+
+    correctAir();
+
+    // The state this (sub-)step starts from, for MULES and the upwind
+    // update: the old-time fields (equal to the current ones at the start
+    // of a time step; the start of the sub-cycle otherwise)
+    air_.oldTime().primitiveFieldRef() = air_.primitiveField();
+    forAll(fs, i)
+    {
+        fs[i].oldTime().primitiveFieldRef() = fs[i].primitiveField();
+    }
+
+    // Semi-implicit: its own stage (granularSpeciesTransportSemiImplicit.C)
+    if (controls_.semiImplicit)
+    {
+        advectSemiImplicit(deltaT);
+        return;
+    }
+
+    // High-resolution fluxes of the N species and air (last)
+    UPtrList<const volScalarField> fRefs(N);
+    forAll(fs, i)
+    {
+        fRefs.set(i, &fs[i]);
+    }
+    PtrList<surfaceScalarField> corrs(highOrderFluxes(fRefs, air_));
 
     const label nCells = mesh_.nCells();
     const scalarField fHi(nCells, fMax), fLo(nCells, Zero);

@@ -31,8 +31,6 @@ Description
 #include "granularSpeciesTransport.H"
 #include "fvm.H"
 #include "fvc.H"
-#include "surfaceInterpolationScheme.H"
-#include "IStringStream.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -75,14 +73,18 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
 
     const surfaceScalarField bed(mixture_.bedFaces());
 
-    // Face values of the drift flux: the scheme div(phiDrift,f) of
-    // fvSchemes, limitedCubic 1 if it names none (TVD: second order where
-    // the field is smooth, 8-130 times more accurate than upwind at the same
-    // cost and on the speed-accuracy front, validation/speedAccuracy); the
-    // packing limiter keeps any scheme bounded
-    const word driftSchemeName("div(phiDrift,f)");
+    // Face values of the drift flux (driftFlux): the scheme
+    // div(phiDrift,f) of fvSchemes, limitedCubic 1 if it names none (TVD:
+    // second order where the field is smooth, 8-130 times more accurate
+    // than upwind at the same cost and on the speed-accuracy front,
+    // validation/speedAccuracy); the packing limiter keeps any scheme
+    // bounded.  Semi-implicit: the drift enters the matrix of
+    // semiImplicitDrift as implicit upwind convection, its high-order
+    // correction deferred
+    const bool semiImplicit = controls_.semiImplicit;
 
     PtrList<surfaceScalarField> F(N);
+    PtrList<surfaceScalarField> phiDs(N);
 
     forAll(fs, i)
     {
@@ -112,20 +114,13 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
         if (seg.hasDrift(i))
         {
             const surfaceScalarField phiD(bed*seg.phiDrift(i));
-            if (controls_.driftScheme)
+            if (semiImplicit)
             {
-                F[i] = fvc::flux(phiD, fi, driftSchemeName);
+                phiDs.set(i, new surfaceScalarField("phiDrift", phiD));
             }
             else
             {
-                // as Gauss limitedCubic 1: the flux times its face values
-                IStringStream scheme("limitedCubic 1");
-                F[i] =
-                    phiD
-                   *surfaceInterpolationScheme<scalar>::New
-                    (
-                        mesh_, phiD, scheme
-                    )().interpolate(fi);
+                F[i] = driftFlux(phiD, fi);
             }
             addMagSum(phiD, sumPhiMax_);
         }
@@ -154,7 +149,7 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
         volScalarField& fi = fs[i];
         const scalar D = seg.D(i);
 
-        if (present_[i] && D > 0)
+        if (present_[i] && D > 0 && !phiDs.set(i))
         {
             const volScalarField fStar("fStar", fi);
 
@@ -193,7 +188,15 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
         }
     }
 
-    driftLimited_ = limit(F, deltaT);
+    if (semiImplicit)
+    {
+        // The drifting species, limited there (granularSpeciesTransportSemiImplicit.C)
+        driftLimited_ = semiImplicitDrift(F, phiDs, sources, bed, deltaT);
+    }
+    else
+    {
+        driftLimited_ = limit(F, deltaT);
+    }
 
     applyFluxes(F, deltaT);
     applySources(sources, deltaT);
