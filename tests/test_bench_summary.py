@@ -42,5 +42,13 @@ def test_summary_from_the_studies():
     rows = list(csv.DictReader(open(R.FROZEN_CSV)))
     assert s["frozenSpeedup"] == min(float(r["speedup"]) for r in rows)
     assert s["wedgeStepsOver3D"] > 1
-    # explicit species transport: bounded at Co 1, not at Co 2 unsub-cycled
-    assert s["speciesCoStable"] == 1.0
+    # the largest Courant number without sub-cycling at which every run of
+    # the stability map is bounded and conservative: the semi-implicit
+    # transport's, beyond the explicit limit of 1
+    rows = list(csv.DictReader(open(R.STABILITY_CSV)))
+    co = s["speciesCoStable"]
+    assert co > 1 and "semi-implicit" in s["sources"]["speciesCoStable"]
+    at = [r for r in rows if r["courant"] == f"{co:g}, semi-implicit"]
+    assert at and all(r["bounded"] == "True" and r["conserved"] == "True" for r in at)
+    unsub = [r for r in rows if r["courant"] == "2, no sub-cycling"]
+    assert unsub and not all(r["bounded"] == "True" for r in unsub)

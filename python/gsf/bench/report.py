@@ -225,27 +225,30 @@ def _wedge_steps() -> tuple[float | None, str]:
 
 
 def _species_co() -> tuple[float | None, str]:
-    """The largest species Courant number per (sub-)step at which every
-    stability scene, mesh and scheme stays bounded and conservative: the
-    Courant numbers run without sub-cycling (those <= maxSubCycleCo 1, and
-    the '2, no sub-cycling' column)."""
+    """The largest species Courant number per step at which every stability
+    scene, mesh and scheme stays bounded and conservative without
+    sub-cycling: the explicit transport at Co <= maxSubCycleCo 1 and in the
+    '2, no sub-cycling' column, the semi-implicit transport (MULESCorr) in
+    its columns."""
     if not STABILITY_CSV.is_file():
         return None, "validation/stability/stability.csv missing"
     rows = list(csv.DictReader(open(STABILITY_CSV)))
-    best = None
+    best, how = None, ""
     for co in sorted({r["courant"] for r in rows}):
-        explicit = "no sub-cycling" in co or float(co.split(",")[0]) <= 1
-        if not explicit:
+        semi = "semi-implicit" in co
+        unsub = semi or "no sub-cycling" in co or float(co.split(",")[0]) <= 1
+        if not unsub:
             continue
         rs = [r for r in rows if r["courant"] == co]
         ok = all(r["finished"] == "True" and r["bounded"] == "True"
                  and r["conserved"] == "True" for r in rs)
         c = float(co.split(",")[0])
         if ok and (best is None or c > best):
-            best = c
+            best, how = c, "semi-implicit (MULESCorr yes)" if semi else "explicit"
     return best, ("validation/stability/stability.csv (gsf stability): every scene, mesh and "
-                  "scheme bounded and conservative without sub-cycling; above it the "
-                  "transport sub-cycles (maxSubCycleCo 1), so larger steps cost sub-steps")
+                  f"scheme bounded and conservative without sub-cycling, {how} transport; "
+                  "the explicit default is bounded up to Co 1 and sub-cycles above "
+                  "(maxSubCycleCo 1)")
 
 
 def summary(w: dict, sc: dict | None, reused: dict[str, bool]) -> dict:

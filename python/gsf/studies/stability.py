@@ -27,7 +27,18 @@ Courant numbers 0.25, 0.5, 1, 2 are the solver's maxCo = maxSpeciesCo
 sub-cycling`` switches that off (maxSubCycleCo 1e9) to show what it
 prevents.
 
-Usage: gsf stability OUTDIR [--meshes ...] [--scenes ...]
+The semi-implicit transport (MULESCorr yes) runs at Co 2, 5 and 10 without
+sub-cycling.  Every setting but the reference (Co 0.25) starts from the
+step its Courant number gives with the reference run's largest Courant
+rate, and its final fines field is compared with the reference's
+(changeToReference: volume-weighted L1 change over the fines inventory).
+
+--cost N: instead of the map, wall time against that change for explicit
+sub-cycled and semi-implicit transport at Co 1-10 on the hexahedral mesh
+with N x N cells (cost.csv, cost.md, cost.png).
+
+Usage: gsf stability OUTDIR [--meshes ...] [--scenes ...] [--courants ...]
+       gsf stability OUTDIR --cost N [--scenes ...]
 """
 from __future__ import annotations
 
@@ -35,7 +46,7 @@ import argparse
 import csv
 import re
 import time
-from dataclasses import dataclass, asdict
+from dataclasses import dataclass, asdict, fields
 from pathlib import Path
 
 import numpy as np
@@ -62,6 +73,14 @@ COURANT = {"0.25": (0.25, 1.0, False), "0.5": (0.5, 1.0, False),
            "5, semi-implicit": (5.0, None, True),
            "10, semi-implicit": (10.0, None, True)}
 REFERENCE_CO = "0.25"  # the answer the others are compared with
+# The cost study (--cost N): explicit sub-cycled against semi-implicit at the
+# same Courant numbers, on a finer hexahedral mesh
+COST = {REFERENCE_CO: COURANT[REFERENCE_CO], "1": COURANT["1"], "2": COURANT["2"],
+        "5": (5.0, 1.0, False), "10": (10.0, 1.0, False),
+        "2, semi-implicit": COURANT["2, semi-implicit"],
+        "5, semi-implicit": COURANT["5, semi-implicit"],
+        "10, semi-implicit": COURANT["10, semi-implicit"]}
+SETTINGS = {**COURANT, **COST}
 SCENES = ("pocket", "step", "emptying", "stagnation")
 POCKET = 0.5
 
@@ -92,6 +111,7 @@ class Result:
     noNewExtrema: bool
     conserved: bool
     widthCells: float
+    errorToExact: float
     changeToReference: float
     minF: float
     maxFminusFMax: float
@@ -113,13 +133,14 @@ def scene_fields(scene: str, C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def build(root: Path, mesh: str, scene: str, scheme: str, courant: str,
-          rate: float | None = None) -> Case:
+          rate: float | None = None, n: int | None = None) -> Case:
     """The case of one run.  rate: the largest species Courant number per
     unit time step of the reference run [1/s]; the first step is then
-    maxCo/rate (else 1e-5 s, damped growth to maxCo)."""
+    maxCo/rate (else 1e-5 s, damped growth to maxCo).  n: cells across
+    (default MESH_N)."""
     case = V.fresh(root)
     f_scheme, c_alpha = SCHEMES[scheme]
-    co, sub, semi = COURANT[courant]
+    co, sub, semi = SETTINGS[courant]
     end = 0.5 * L / U
     dt0 = co / rate if rate else 1e-5
     setup_system(case, end, dt0, frozen=False, adjust=True, max_co=co,
@@ -133,7 +154,7 @@ def build(root: Path, mesh: str, scene: str, scheme: str, courant: str,
         "        profile cellular;\n        origin (0 0 0);\n"
         "        axis (0 -1 0);\n        direction (1 0 0);\n"
         f"        length {L};\n        speed constant {U};"))
-    meshes.build(case, mesh, MESH_N[mesh], L)
+    meshes.build(case, mesh, n or MESH_N[mesh], L)
     fines, coarse = scene_fields(scene, case.cell_centres())
     V.plane_fields(case, mesh, fines, coarse)
     return case
@@ -219,7 +240,7 @@ def classify(case: Case, mesh: str, scene: str, scheme: str, courant: str,
     else:
         mins, over, mass, steps, new_ext = np.nan, np.nan, np.nan, 0, True
     finite = not nan_in_log and bool(np.isfinite([mins, over, mass]).all())
-    width = np.nan
+    width = exact_error = np.nan
     if finished and scene in ("pocket", "step"):
         f = case.read_field("f.fines")
         lo, hi = sorted((f0.min(), f0.max()))
@@ -231,13 +252,16 @@ def classify(case: Case, mesh: str, scene: str, scheme: str, courant: str,
             h = float(np.sqrt(vol.sum() / depth / vol.size))
         mid = (f > a) & (f < b)
         width = float(vol[mid].sum() / depth / clen / h)
+        # pocket and step: the exact answer is the initial field (the
+        # pocket is bounded by a closed streamline)
+        exact_error = float(np.sum(np.abs(f - f0) * vol) / np.sum(np.abs(f0) * vol))
     return Result(
         mesh=mesh, scene=scene, scheme=scheme, courant=courant,
         cells=case.n_cells(), finished=finished, finite=finite,
         bounded=bool(finite and mins >= -1e-12 and over <= 1e-9),
         noNewExtrema=bool(finite and not new_ext) if scene in ("pocket", "step") else True,
         conserved=bool(finite and mass <= 1e-10),
-        widthCells=width, changeToReference=float("nan"), minF=float(mins), maxFminusFMax=float(over),
+        widthCells=width, errorToExact=exact_error, changeToReference=float("nan"), minF=float(mins), maxFminusFMax=float(over),
         massError=float(mass), steps=steps, wall=wall, message=msg)
 
 
@@ -268,7 +292,7 @@ def heatmap(path: Path, results: list[Result], mesh_list, scene_list) -> None:
         if np.isfinite(r.widthCells):
             txt[i, j] = f"{r.widthCells:.1f}"
     cmap = ListedColormap(["#4caf50", "#ffd54f", "#ff8a65", "#d32f2f"])
-    fig, ax = plt.subplots(figsize=(22, 0.62 * len(rows) + 4.5))
+    fig, ax = plt.subplots(figsize=(0.75 * len(cols) + 4, 0.62 * len(rows) + 4.5))
     ax.imshow(Z, cmap=cmap, vmin=-0.5, vmax=3.5, aspect="auto")
     for (i, j), t in txt.items():
         ax.text(j, i, t, ha="center", va="center", fontsize=9)
@@ -331,6 +355,23 @@ def summary(results: list[Result]) -> str:
                 out.append(f"| {sc} | {m} | " + " | ".join(
                     f"{w[c]:.2f}" if c in w and np.isfinite(w[c]) else "-" for c in COURANT) + " |")
     out.append("")
+    out.append("Accuracy, default scheme, median over the mesh types [largest]: pocket "
+               "and step the L1 error to the exact answer (the initial field), "
+               "emptying and stagnation the L1 change to the Co 0.25 run "
+               "(both over the fines inventory):")
+    out.append("")
+    out.append("| Co | pocket | step | emptying | stagnation |")
+    out.append("|---|---|---|---|---|")
+    for c in COURANT:
+        cells = []
+        for sc in SCENES:
+            key = "errorToExact" if sc in ("pocket", "step") else "changeToReference"
+            v = [getattr(r, key) for r in results if r.courant == c and r.scene == sc
+                 and r.scheme == DEFAULT_SCHEME and np.isfinite(getattr(r, key))]
+            cells.append(f"{np.median(v):.3f} [{max(v):.3f}]" if v else "-")
+        if any(x != "-" for x in cells):
+            out.append(f"| {c} | " + " | ".join(cells) + " |")
+    out.append("")
     bad = [r for r in results if grade(r)]
     out.append(f"Runs that did not pass: {len(bad)} of {len(results)}.")
     for r in bad:
@@ -338,6 +379,117 @@ def summary(results: list[Result]) -> str:
                    f"{names[grade(r)]}; min f_i {r.minF:.2e}, max f - fMax "
                    f"{r.maxFminusFMax:.2e}; {r.message[:110]}")
     return "\n".join(out) + "\n"
+
+
+def cost_study(out: Path, work: Path, n: int, scenes, clen: float) -> None:
+    """Wall time against the answer's change to the Co 0.25 run, explicit
+    sub-cycled and semi-implicit, on the hexahedral mesh at n x n cells
+    (cost.csv, cost.md, cost.png)."""
+    rows = []
+    for scene in scenes:
+        ref, rate = None, None
+        for courant in COST:
+            tag = re.sub(r"[^A-Za-z0-9.]+", "", f"cost{n}_{scene}_{courant}")
+            case = build(work / tag, "hex", scene, DEFAULT_SCHEME, courant, rate, n)
+            t1 = time.perf_counter()
+            proc = case.run("granularSegregationFoam", check=False)
+            wall = time.perf_counter() - t1
+            r = classify(case, "hex", scene, DEFAULT_SCHEME, courant, wall,
+                         proc.returncode, clen)
+            if ref is None:
+                ref, rate = case, courant_rate(case, 1e-5)
+            elif r.finished:
+                r.changeToReference = answer_change(case, ref)
+            subs = [int(k) for k in re.findall(r"^Species transport: (\d+) sub-cycles",
+                                               proc.stdout, re.M)]
+            rows.append(dict(scene=scene, courant=courant, cells=r.cells, steps=r.steps,
+                             subSteps=r.steps + sum(k - 1 for k in subs), wall=wall,
+                             grade=grade(r), errorToExact=r.errorToExact,
+                             changeToReference=r.changeToReference,
+                             minF=r.minF, maxFminusFMax=r.maxFminusFMax,
+                             massError=r.massError))
+            print(f"cost {scene:10s} Co {courant:18s} steps {r.steps:5d} wall {wall:7.2f} s "
+                  f"change {r.changeToReference:.2e} grade {grade(r)}", flush=True)
+    with open(out / "cost.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    cost_outputs(out, rows, n, scenes)
+
+
+def cost_outputs(out: Path, rows: list[dict], n: int, scenes) -> None:
+    """cost.md and cost.png of the cost study's rows."""
+    lines = ["| scene | Co | steps | transport sub-steps | wall [s] | error to exact | "
+             "change to Co 0.25 | class |", "|---|---|---|---|---|---|---|---|"]
+    names = ["pass", "new extrema", "unbounded/mass", "stopped"]
+    for r in rows:
+        ch = r["changeToReference"]
+        ex = r["errorToExact"]
+        lines.append(f"| {r['scene']} | {r['courant']} | {r['steps']} | {r['subSteps']} | "
+                     f"{r['wall']:.2f} | {'' if not np.isfinite(ex) else f'{ex:.2e}'} | "
+                     f"{'' if not np.isfinite(ch) else f'{ch:.2e}'} | "
+                     f"{names[r['grade']]} |")
+    (out / "cost.md").write_text("\n".join(lines) + "\n")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(scenes), figsize=(4.2 * len(scenes), 4), squeeze=False)
+    for ax, scene in zip(axes[0], scenes):
+        key = "errorToExact" if scene in ("pocket", "step") else "changeToReference"
+        for semi, mk, lab in ((False, "o-", "explicit, sub-cycled"),
+                              (True, "s--", "semi-implicit")):
+            pts = [(r["wall"], r[key], r["courant"]) for r in rows
+                   if r["scene"] == scene and r["courant"] != REFERENCE_CO
+                   and COST[r["courant"]][2] == semi and np.isfinite(r[key])]
+            if pts:
+                x, y, c = zip(*pts)
+                ax.loglog(x, y, mk, label=lab)
+                for xi, yi, ci in pts:
+                    ax.annotate(ci.split(",")[0], (xi, yi), fontsize=8,
+                                xytext=(3, 3), textcoords="offset points")
+        ref = [r for r in rows if r["scene"] == scene and r["courant"] == REFERENCE_CO]
+        if ref and np.isfinite(ref[0][key]):
+            ax.loglog([ref[0]["wall"]], [ref[0][key]], "k*", ms=10,
+                      label=f"explicit Co {REFERENCE_CO}")
+        elif ref:
+            ax.axvline(ref[0]["wall"], color="grey", lw=0.8, ls=":",
+                       label=f"explicit Co {REFERENCE_CO} (reference)")
+        ax.set_title(f"{scene} ({n} x {n} cells)")
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel("L1 error of f.fines to exact" if key == "errorToExact"
+                      else "L1 change of f.fines to Co 0.25")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "cost.png", dpi=110)
+    plt.close(fig)
+
+
+def write_outputs(out: Path, results: list[Result], mesh_list, scene_list) -> None:
+    (out / "table.md").write_text(table(results))
+    (out / "summary.md").write_text(summary(results))
+    heatmap(out / "stabilityMap.png", results, mesh_list, scene_list)
+
+
+def read_results(path: Path) -> list[Result]:
+    """The runs of a stability.csv (a column missing in an older file: nan)."""
+    types = {f.name: f.type for f in fields(Result)}
+    out = []
+    for row in csv.DictReader(open(path)):
+        kw = {}
+        for name, typ in types.items():
+            v = row.get(name, "nan")
+            if typ in (bool, "bool"):
+                kw[name] = v == "True"
+            elif typ in (int, "int"):
+                kw[name] = int(v)
+            elif typ in (float, "float"):
+                kw[name] = float(v)
+            else:
+                kw[name] = v
+        out.append(Result(**kw))
+    return out
 
 
 def main() -> None:
@@ -349,10 +501,32 @@ def main() -> None:
     ap.add_argument("--courants", nargs="*", default=list(COURANT), choices=list(COURANT),
                     help="Courant settings (the reference %s always runs)" % REFERENCE_CO)
     ap.add_argument("--work", type=Path, default=None)
+    ap.add_argument("--post-only", action="store_true",
+                    help="rewrite table.md, summary.md and the map from OUT/stability.csv "
+                    "(with --cost N: cost.md and cost.png from OUT/cost.csv)")
+    ap.add_argument("--cost", type=int, default=None, metavar="N",
+                    help="instead of the map: the cost study on the hexahedral mesh "
+                    "with N x N cells (explicit sub-cycled against semi-implicit)")
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     work = a.work or a.out / "cases"
     clen = contour_length()
+    if a.cost and a.post_only:
+        rows = []
+        for r in csv.DictReader(open(a.out / "cost.csv")):
+            rows.append({k: (v if k in ("scene", "courant") else
+                             int(v) if k in ("cells", "steps", "subSteps", "grade")
+                             else float(v)) for k, v in r.items()})
+        cost_outputs(a.out, rows, a.cost, list(dict.fromkeys(r["scene"] for r in rows)))
+        return
+    if a.cost:
+        cost_study(a.out, work, a.cost, a.scenes, clen)
+        return
+    if a.post_only:
+        results = read_results(a.out / "stability.csv")
+        write_outputs(a.out, results, list(dict.fromkeys(r.mesh for r in results)),
+                      list(dict.fromkeys(r.scene for r in results)))
+        return
     results = []
     t0 = time.perf_counter()
     for mesh in a.meshes:
@@ -390,9 +564,7 @@ def main() -> None:
         w.writeheader()
         for r in results:
             w.writerow(asdict(r))
-    (a.out / "table.md").write_text(table(results))
-    (a.out / "summary.md").write_text(summary(results))
-    heatmap(a.out / "stabilityMap.png", results, a.meshes, a.scenes)
+    write_outputs(a.out, results, a.meshes, a.scenes)
     print(f"{len(results)} runs in {time.perf_counter() - t0:.0f} s")
 
 
