@@ -245,8 +245,10 @@ def _species_co() -> tuple[float | None, str]:
         c = float(co.split(",")[0])
         if ok and (best is None or c > best):
             best, how = c, "semi-implicit (MULESCorr yes)" if semi else "explicit"
+    top = max(float(co.split(",")[0]) for co in {r["courant"] for r in rows})
     return best, ("validation/stability/stability.csv (gsf stability): every scene, mesh and "
-                  f"scheme bounded and conservative without sub-cycling, {how} transport; "
+                  f"scheme bounded and conservative without sub-cycling, {how} transport"
+                  + (" (the largest Courant number the map runs)" if best == top else "") + "; "
                   "the explicit default is bounded up to Co 1 and sub-cycles above "
                   "(maxSubCycleCo 1)")
 
