@@ -36,6 +36,7 @@ COMMANDS: dict[str, str] = {
     "blindhopper": "gsf.studies.blindhopper",
     "calibrate": "gsf.studies.calibrate",
     "hopper3dreport": "gsf.studies.hopper3dreport",
+    "wedgemesh": "gsf.studies.wedgemesh",
     "consistency": "gsf.studies.consistency",
     "tetconvergence": "gsf.studies.tetconvergence",
     "hopperconvergence": "gsf.studies.hopperconvergence",
