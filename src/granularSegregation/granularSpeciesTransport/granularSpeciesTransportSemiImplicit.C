@@ -259,6 +259,7 @@ Foam::packingLimiter::result Foam::granularSpeciesTransport::semiImplicitDrift
     PtrList<volScalarField> fStars(fs.size());
     PtrList<volScalarField> fIters(fs.size());
     PtrList<surfaceScalarField> lambdas(fs.size());
+    PtrList<surfaceScalarField> gammas(fs.size());
 
     forAll(fs, i)
     {
@@ -266,6 +267,21 @@ Foam::packingLimiter::result Foam::granularSpeciesTransport::semiImplicitDrift
         {
             F0.set(i, new surfaceScalarField("phiSeg0", F[i]));
             fStars.set(i, new volScalarField("fStar", fs[i]));
+            if (seg.D(i) > 0)
+            {
+                // Diffusion coefficient on the faces, from f* (the same in
+                // every re-solve)
+                gammas.set
+                (
+                    i,
+                    new surfaceScalarField
+                    (
+                        "Dface",
+                        dimensionedScalar("D", dimArea/dimTime, seg.D(i))
+                       *fvc::interpolate(fs[i])*bed
+                    )
+                );
+            }
             fIters.set(i, new volScalarField("fIter", fs[i]));
             lambdas.set
             (
@@ -295,7 +311,6 @@ Foam::packingLimiter::result Foam::granularSpeciesTransport::semiImplicitDrift
 
             volScalarField& fi = fs[i];
             const volScalarField& fStar = fStars[i];
-            const scalar D = seg.D(i);
             const surfaceScalarField phiD(lambdas[i]*phiDs[i]);
 
             // The high-order correction of the drift (deferred: from the
@@ -313,15 +328,9 @@ Foam::packingLimiter::result Foam::granularSpeciesTransport::semiImplicitDrift
 
             fEqn += fvm::Sp(rDeltaT, fi);
 
-            if (D > 0)
+            if (gammas.set(i))
             {
-                const surfaceScalarField gamma
-                (
-                    "Dface",
-                    dimensionedScalar("D", dimArea/dimTime, D)
-                   *fvc::interpolate(fStar)*bed
-                );
-                fEqn -= fvm::laplacian(gamma, fi);
+                fEqn -= fvm::laplacian(gammas[i], fi);
             }
 
             fEqn -= rDeltaT*fStar - fvc::div(F0[i] + phiCorr);
