@@ -26,7 +26,8 @@ def _scaling(exponent: float) -> dict:
                          {"cells": 2e5, "per_step": 1.25, "ranks": 2}]}
 
 
-def test_summary_keys_and_values():
+def test_summary_keys_and_values(monkeypatch, tmp_path):
+    monkeypatch.setattr(R, "SOLVERS_JSON", tmp_path / "none.json")
     s = R.summary(_wedge(0.1), _scaling(1.3), {"wedge": False, "scaling": True})
     assert KEYS <= set(s), s
     assert s["cellsExponent"] == pytest.approx(1.3, abs=1e-9)
@@ -52,3 +53,23 @@ def test_summary_from_the_studies():
     assert at and all(r["bounded"] == "True" and r["conserved"] == "True" for r in at)
     unsub = [r for r in rows if r["courant"] == "2, no sub-cycling"]
     assert unsub and not all(r["bounded"] == "True" for r in unsub)
+
+
+def test_cells_exponent_from_the_solver_study(monkeypatch, tmp_path):
+    """With a solver study of four sizes or more, cellsExponent is the fit of
+    the tutorial's setting there, not the (older) scaling part's."""
+    import json
+    from gsf.bench.solvers import TUTORIAL_DEFAULT
+    rows = [{"variant": v, "cell": 0.001 * i, "cells": c, "per_step": 1e-6 * c ** e}
+            for i, c in enumerate([5e3, 2e4, 8e4, 3.2e5, 6e5])
+            for v, e in ((TUTORIAL_DEFAULT, 1.07), ("baseline", 1.25))]
+    path = tmp_path / "solvers.json"
+    path.write_text(json.dumps({"rows": rows}))
+    monkeypatch.setattr(R, "SOLVERS_JSON", path)
+    s = R.summary(_wedge(0.1), _scaling(1.3), {"wedge": False, "scaling": False})
+    assert s["cellsExponent"] == pytest.approx(1.07, abs=1e-9)
+    assert "solvers.json" in s["sources"]["cellsExponent"]
+    # fewer than four sizes: the scaling part's
+    path.write_text(json.dumps({"rows": rows[:6]}))
+    s = R.summary(_wedge(0.1), _scaling(1.3), {"wedge": False, "scaling": False})
+    assert s["cellsExponent"] == pytest.approx(1.3, abs=1e-9)

@@ -49,6 +49,7 @@ COMMANDS: dict[str, str] = {
     "benchscale": "gsf.bench.scale",
     "benchprofile": "gsf.bench.profile",
     "benchclosures": "gsf.bench.closures",
+    "benchsolvers": "gsf.bench.solvers",
     # tools
     "selftest": "gsf.tools.selftest",
     "compare": "gsf.tools.compare",

@@ -200,6 +200,7 @@ def report(out: Path, w: dict, sc: dict | None) -> str:
 FROZEN_CSV = PROJECT / "validation" / "bulkFlow" / "frozenSpeedup.csv"
 WEDGE3D_JSON = PROJECT / "validation" / "hopper3D" / "cell2.5mm" / "comparison.json"
 STABILITY_CSV = PROJECT / "validation" / "stability" / "stability.csv"
+SOLVERS_JSON = PROJECT / "bench" / "solvers.json"
 
 
 def _frozen_speedup() -> tuple[float | None, str]:
@@ -253,6 +254,26 @@ def _species_co() -> tuple[float | None, str]:
                   "(maxSubCycleCo 1)")
 
 
+def _solvers_exponent() -> tuple[float, str] | None:
+    """cellsExponent from bench/solvers.json (gsf benchsolvers), the rows
+    of the tutorial's p_rgh / U setting, when it has at least four sizes:
+    the scaling part of bench/run (scaling.json) is older than the
+    tutorial's solver settings when it was reused."""
+    from gsf.bench.solvers import TUTORIAL_DEFAULT, fit_exponent
+    path = SOLVERS_JSON
+    if not path.exists():
+        return None
+    rows = [r for r in json.loads(path.read_text())["rows"]
+            if r["variant"] == TUTORIAL_DEFAULT]
+    if len(rows) < 4:
+        return None
+    cells = sorted(r["cells"] for r in rows)
+    return fit_exponent(rows, TUTORIAL_DEFAULT), (
+        f"bench/solvers.json (gsf benchsolvers): cost per step against cells, "
+        f"{cells[0]}-{cells[-1]} cells, 3D hopper, the tutorial's linear solvers "
+        f"({TUTORIAL_DEFAULT}); scaling.json's rows are plain GAMG")
+
+
 def summary(w: dict, sc: dict | None, reused: dict[str, bool]) -> dict:
     """bench/summary.json: the keys issue 16 names, each with its source."""
     sp = w["species"]
@@ -279,6 +300,9 @@ def summary(w: dict, sc: dict | None, reused: dict[str, bool]) -> dict:
         if len(par) == 2:
             out["parallelSpeedup2"] = par[0]["per_step"] / par[1]["per_step"]
             src["parallelSpeedup2"] = scale_src + f": {par[0]['cells']} cells, 1 against 2 ranks"
+    solv = _solvers_exponent()
+    if solv is not None:
+        out["cellsExponent"], src["cellsExponent"] = solv
     for key, fn in (("frozenSpeedup", _frozen_speedup), ("wedgeStepsOver3D", _wedge_steps),
                     ("speciesCoStable", _species_co)):
         out[key], src[key] = fn()

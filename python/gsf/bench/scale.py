@@ -104,6 +104,17 @@ def flowing(root: Path, cell: float, ref: Case, dt_ref: float) -> Case:
     cd = case.root / "system" / "controlDict"
     text = re.sub(r"\nfunctions\s*\{.*", "\n", cd.read_text(), flags=re.S)
     cd.write_text(text)
+    # The first steps on the finer mesh adjust the mapped velocity, and the
+    # paper's shear-induced drift (grad|u|/|u|) peaks there: 26 species
+    # sub-steps in the second step at 1.6 mm, 106 at 1.2 mm (more than the
+    # default cap of 100).  The cap raised: the transient is in the short
+    # and the long run alike and cancels in the cost per step
+    fvs = case.root / "system" / "fvSolution"
+    text, n = re.subn(r'(\n    "f\\\.\.\*"\n    \{\n)', r"\1        maxSubCycles    1000;\n",
+                      fvs.read_text(), count=1)
+    if n != 1:
+        raise RuntimeError(f'{fvs}: no "f\\..*" solver entry')
+    fvs.write_text(text)
     for key, val in (("adjustTimeStep", "no"), ("deltaT", f"{dt_ref * cell / REF_CELL:.6g}"),
                      ("writeControl", "timeStep"), ("writeInterval", "1000000"),
                      ("startFrom", "startTime")):

@@ -1,0 +1,49 @@
+"""gsf benchsolvers (issue 16 point 1): the tutorial's linear solvers are the
+variant the study measured as its default, and every variant the study
+writes is a dictionary OpenFOAM reads with the entries it names."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import pytest
+
+from gsf.bench.solvers import TUTORIAL_DEFAULT, VARIANTS, apply_variant
+from gsf.case.foamcase import PROJECT, Case, foam_env
+
+TUTORIAL = PROJECT / "tutorials" / "hopper3D" / "system" / "fvSolution"
+
+
+def _entry(case: Case, key: str) -> str:
+    proc = subprocess.run(["foamDictionary", "-entry", key, "-value",
+                           str(case.root / "system" / "fvSolution")],
+                          env=foam_env(), capture_output=True, text=True, check=True)
+    return proc.stdout.strip()
+
+
+def _copy(tmp_path) -> Case:
+    (tmp_path / "system").mkdir()
+    shutil.copy(TUTORIAL, tmp_path / "system" / "fvSolution")
+    return Case(tmp_path)
+
+
+def test_tutorial_is_the_default_variant(tmp_path):
+    case = _copy(tmp_path)
+    before = (case.root / "system" / "fvSolution").read_text()
+    apply_variant(case, TUTORIAL_DEFAULT)
+    assert (case.root / "system" / "fvSolution").read_text() == before
+    apply_variant(case, "baseline")
+    assert (case.root / "system" / "fvSolution").read_text() != before
+
+
+@pytest.mark.parametrize("variant", sorted(VARIANTS))
+def test_variant_reads(tmp_path, variant):
+    case = _copy(tmp_path)
+    apply_variant(case, variant)
+    pcg = _entry(case, "solvers/p_rgh/solver")
+    assert pcg == ("PCG" if variant.startswith("pcg") else "GAMG")
+    assert _entry(case, "solvers/p_rghFinal/relTol") == "0"
+    assert float(_entry(case, "solvers/p_rghFinal/tolerance")) == 1e-10
+    # the species' entry is untouched
+    assert _entry(case, 'solvers/"f\\..*"/nDriftLimiterIter') == "30"
+    assert _entry(case, 'solvers/"U.*"/tolerance') == "1e-09"
