@@ -28,9 +28,14 @@ def _copy(tmp_path) -> Case:
 
 
 def test_tutorial_is_the_default_variant(tmp_path):
+    variant, _, renumbered = TUTORIAL_DEFAULT.partition("+")
+    # the mesh order: Allrun renumbers by default exactly when the study's
+    # default setting is the renumbered one
+    allrun = (PROJECT / "tutorials" / "hopper3D" / "Allrun").read_text()
+    assert ("\nrenumber=yes\n" in allrun) == bool(renumbered)
     case = _copy(tmp_path)
     before = (case.root / "system" / "fvSolution").read_text()
-    apply_variant(case, TUTORIAL_DEFAULT)
+    apply_variant(case, variant)
     assert (case.root / "system" / "fvSolution").read_text() == before
     apply_variant(case, "baseline")
     assert (case.root / "system" / "fvSolution").read_text() != before

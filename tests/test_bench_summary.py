@@ -60,9 +60,12 @@ def test_cells_exponent_from_the_solver_study(monkeypatch, tmp_path):
     the tutorial's setting there, not the (older) scaling part's."""
     import json
     from gsf.bench.solvers import TUTORIAL_DEFAULT
-    rows = [{"variant": v, "cell": 0.001 * i, "cells": c, "per_step": 1e-6 * c ** e}
+    variant, _, renumbered = TUTORIAL_DEFAULT.partition("+")
+    mesh = "renumbered" if renumbered else "snappy order"
+    rows = [{"variant": v, "mesh": m, "cell": 0.001 * i, "cells": c,
+             "per_step": 1e-6 * c ** e}
             for i, c in enumerate([5e3, 2e4, 8e4, 3.2e5, 6e5])
-            for v, e in ((TUTORIAL_DEFAULT, 1.07), ("baseline", 1.25))]
+            for v, m, e in ((variant, mesh, 1.07), ("baseline", "snappy order", 1.25))]
     path = tmp_path / "solvers.json"
     path.write_text(json.dumps({"rows": rows}))
     monkeypatch.setattr(R, "SOLVERS_JSON", path)

@@ -168,6 +168,11 @@ def report(out: Path, w: dict, sc: dict | None) -> str:
             f"Memory: {mint:.0f} MB + {mslope * 1024 * 1024:.0f} bytes per cell (linear fit).",
             "",
         ]
+        solv = _solvers_exponent()
+        if solv is not None:
+            lines += [f"The linear-solver study (`gsf benchsolvers`, [solvers.md](solvers.md)) "
+                      f"measured the tutorial's current setting at cells^{solv[0]:.3f}; "
+                      f"summary.json's cellsExponent is that one.", ""]
         par = sc["parallel"]
         if len(par) == 2:
             s1, s2 = par
@@ -259,19 +264,20 @@ def _solvers_exponent() -> tuple[float, str] | None:
     of the tutorial's p_rgh / U setting, when it has at least four sizes:
     the scaling part of bench/run (scaling.json) is older than the
     tutorial's solver settings when it was reused."""
-    from gsf.bench.solvers import TUTORIAL_DEFAULT, fit_exponent
+    from gsf.bench.solvers import TUTORIAL_DEFAULT, fit_exponent, label
     path = SOLVERS_JSON
     if not path.exists():
         return None
     rows = [r for r in json.loads(path.read_text())["rows"]
-            if r["variant"] == TUTORIAL_DEFAULT]
+            if label(r) == TUTORIAL_DEFAULT]
     if len(rows) < 4:
         return None
     cells = sorted(r["cells"] for r in rows)
     return fit_exponent(rows, TUTORIAL_DEFAULT), (
         f"bench/solvers.json (gsf benchsolvers): cost per step against cells, "
-        f"{cells[0]}-{cells[-1]} cells, 3D hopper, the tutorial's linear solvers "
-        f"({TUTORIAL_DEFAULT}); scaling.json's rows are plain GAMG")
+        f"{cells[0]}-{cells[-1]} cells, 3D hopper, the tutorial's setting "
+        f"({TUTORIAL_DEFAULT}); scaling.json's rows are plain GAMG on snappyHexMesh's "
+        f"cell order")
 
 
 def summary(w: dict, sc: dict | None, reused: dict[str, bool]) -> dict:

@@ -76,11 +76,11 @@ def _set(case: Case, key: str, value: str) -> None:
     cd.write_text(text)
 
 
-def prepare(root: Path, cell: float) -> Case:
-    """The 3D hopper meshed at a cell size (snappyHexMesh), initial fields
-    set; the tutorial's Allrun -prepare."""
+def prepare(root: Path, cell: float, renumber: bool = True) -> Case:
+    """The 3D hopper meshed at a cell size (snappyHexMesh, renumbered unless
+    told not to), initial fields set; the tutorial's Allrun -prepare."""
     case = copy_inputs(PROJECT / "tutorials" / "hopper3D", root)
-    _allrun(case.root, "-cell", f"{cell}", "-prepare")
+    _allrun(case.root, "-cell", f"{cell}", "-prepare", *([] if renumber else ["-no-renumber"]))
     return case
 
 
@@ -96,10 +96,10 @@ def reference(root: Path) -> tuple[Case, float]:
     return case, float(np.median(dts[-50:]))
 
 
-def flowing(root: Path, cell: float, ref: Case, dt_ref: float) -> Case:
+def flowing(root: Path, cell: float, ref: Case, dt_ref: float, renumber: bool = True) -> Case:
     """The hopper at a cell size started from the reference's flow at
     MAP_TIME, fixed step dt_ref * cell/REF_CELL, no output."""
-    case = prepare(root, cell)
+    case = prepare(root, cell, renumber)
     case.run("mapFields", str(ref.root.resolve()), "-consistent", "-sourceTime", f"{MAP_TIME}")
     cd = case.root / "system" / "controlDict"
     text = re.sub(r"\nfunctions\s*\{.*", "\n", cd.read_text(), flags=re.S)

@@ -109,7 +109,7 @@ VARIANTS: dict[str, tuple[str, str]] = {
 }
 
 # The variant tutorials/hopper3D/system/fvSolution has (tests/test_bench_solvers.py)
-TUTORIAL_DEFAULT = "pcgGamg"
+TUTORIAL_DEFAULT = "pcgGamg+renumbered"
 
 _BLOCK = re.compile(r"\n    p_rgh\n    \{.*?\n    \"U\.\*\"\n    \{.*?\n    \}\n", re.S)
 
@@ -133,15 +133,22 @@ def _answer(case: Case) -> dict[str, np.ndarray]:
     return out
 
 
+def mesh_of(row: dict) -> str:
+    """A row's cell order: 'renumbered' (renumberMesh) or 'snappy order'
+    (rows of the first run, before the tutorial renumbered, have none)."""
+    return row.get("mesh", "snappy order")
+
+
 def run(out: Path, cells: list[float], variants: list[str], repeats: int,
-        append: bool = False) -> dict:
+        append: bool = False, renumber: bool = True) -> dict:
     work = out.resolve() / "cases" / "solvers"
     work.mkdir(parents=True, exist_ok=True)
     ref, dt_ref = reference(work / "ref")
     rows = []
     old = json.loads((out / "solvers.json").read_text()) if append else None
     for h in sorted(cells, reverse=True):
-        case = flowing(work / f"h{h * 1e4:.0f}", h, ref, dt_ref)
+        case = flowing(work / f"h{h * 1e4:.0f}", h, ref, dt_ref, renumber)
+        mesh = "renumbered" if renumber else "snappy order"
         n = case.n_cells()
         steps = steps_for(n)
         # the long run writes its last step (the short one writes nothing):
@@ -155,7 +162,7 @@ def run(out: Path, cells: list[float], variants: list[str], repeats: int,
             if base is None:
                 base = ans
             diff = {k: float(np.abs(ans[k] - base[k]).max()) for k in ans}
-            row = {"variant": v, **asdict(s), "diff": diff}
+            row = {"variant": v, "mesh": mesh, **asdict(s), "diff": diff}
             print(json.dumps(row), flush=True)
             rows.append(row)
         shutil.rmtree(case.root, ignore_errors=True)
@@ -163,16 +170,28 @@ def run(out: Path, cells: list[float], variants: list[str], repeats: int,
               "rows": rows}
     if old is not None:
         # an earlier run's rows, those measured again replaced
-        new = {(r["variant"], r["cell"]) for r in rows}
+        new = {(r["variant"], mesh_of(r), r["cell"]) for r in rows}
         result["rows"] = [r for r in old["rows"]
-                          if (r["variant"], r["cell"]) not in new] + rows
+                          if (r["variant"], mesh_of(r), r["cell"]) not in new] + rows
         result["variants"] = {**old["variants"], **result["variants"]}
     (out / "solvers.json").write_text(json.dumps(result, indent=1))
     return result
 
 
-def fit_exponent(rows: list[dict], variant: str) -> float | None:
-    r = [x for x in rows if x["variant"] == variant]
+def label(row: dict) -> str:
+    """A row's setting: the variant, '+renumbered' on a renumbered mesh."""
+    return row["variant"] + ("+renumbered" if mesh_of(row) == "renumbered" else "")
+
+
+def describe(result: dict, setting: str) -> str:
+    v, _, renumbered = setting.partition("+")
+    return result["variants"][v] + ("; mesh renumbered (renumberMesh)" if renumbered
+                                    else "; snappyHexMesh's cell order")
+
+
+def fit_exponent(rows: list[dict], setting: str) -> float | None:
+    """Exponent b of cost per step ~ cells^b (least squares in log-log)."""
+    r = [x for x in rows if label(x) == setting]
     if len(r) < 2:
         return None
     return float(np.polyfit(np.log([x["cells"] for x in r]),
@@ -181,53 +200,56 @@ def fit_exponent(rows: list[dict], variant: str) -> float | None:
 
 def report(out: Path, result: dict) -> str:
     rows = result["rows"]
-    variants = list(result["variants"])
+    settings = list(dict.fromkeys(label(r) for r in rows))
     with open(out / "solvers.csv", "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["variant", "cell", "cells", "perStep", "itersP", "itersU", "itersF",
+        w.writerow(["setting", "cell", "cells", "perStep", "itersP", "itersU", "itersF",
                     "diffU", "diffP", "diffF"])
         for r in rows:
             it = r["iterations"]
-            w.writerow([r["variant"], r["cell"], r["cells"], f"{r['per_step']:.6g}",
+            w.writerow([label(r), r["cell"], r["cells"], f"{r['per_step']:.6g}",
                         f"{it['p_rgh']:.2f}", f"{it['U']:.2f}", f"{it['f']:.2f}",
                         f"{r['diff']['U']:.3g}", f"{r['diff']['p_rgh']:.3g}",
                         f"{r['diff']['f.fines']:.3g}"])
     lines = ["# Linear-solver settings against cells (3D hopper, gsf benchsolvers)", "",
              "Every size starts from the 5 mm hopper's flow at t = 0.5 s (mapFields), fixed "
-             "steps at the same Courant number; cost per step = long minus short run, serial. "
-             "Answer: max |difference| of the fields after the long run against the baseline "
-             "variant's.", "", "| variant | settings | exponent |", "|---|---|---|"]
-    for v in variants:
+             "steps at the same Courant number; cost per step = long minus short run, serial, "
+             "wall time. Answer: max |difference| of the fields after the long run against "
+             "the first setting of the same run and mesh order (baseline).", "",
+             f"The tutorial's setting: {TUTORIAL_DEFAULT}.", "",
+             "| setting | what | exponent (all sizes measured) |", "|---|---|---|"]
+    for v in settings:
         e = fit_exponent(rows, v)
-        lines.append(f"| {v} | {result['variants'][v]} | "
-                     f"{'' if e is None else f'{e:.3f}'} |")
-    lines += ["", "| variant | cells | per step [s] | ratio to baseline | iterations per step "
-              "p_rgh / U / f | max diff U [m/s] / p_rgh [Pa] / f.fines |", "|---|---|---|---|---|---|"]
-    base = {r["cells"]: r["per_step"] for r in rows if r["variant"] == variants[0]}
-    for r in sorted(rows, key=lambda x: (x["cells"], variants.index(x["variant"]))):
+        lines.append(f"| {v} | {describe(result, v)} | {'' if e is None else f'{e:.3f}'} |")
+    lines += ["", "| setting | cells | per step [s] | per cell and step [us] | ratio to "
+              "baseline (snappy order) | iterations per step p_rgh / U / f | max diff U [m/s] "
+              "/ p_rgh [Pa] / f.fines |", "|---|---|---|---|---|---|---|"]
+    base = {r["cells"]: r["per_step"] for r in rows if label(r) == "baseline"}
+    for r in sorted(rows, key=lambda x: (x["cells"], settings.index(label(x)))):
         it, d = r["iterations"], r["diff"]
-        lines.append(f"| {r['variant']} | {r['cells']} | {r['per_step']:.4g} | "
-                     f"{r['per_step'] / base[r['cells']]:.3f} | "
+        ratio = f"{r['per_step'] / base[r['cells']]:.3f}" if r["cells"] in base else ""
+        lines.append(f"| {label(r)} | {r['cells']} | {r['per_step']:.4g} | "
+                     f"{r['per_step'] / r['cells'] * 1e6:.2f} | {ratio} | "
                      f"{it['p_rgh']:.1f} / {it['U']:.1f} / {it['f']:.1f} | "
                      f"{d['U']:.2g} / {d['p_rgh']:.2g} / {d['f.fines']:.2g} |")
     text = "\n".join(lines) + "\n"
     (out / "solvers.md").write_text(text)
-    _plot(out, rows, variants)
+    _plot(out, rows, settings)
     return text
 
 
-def _plot(out: Path, rows: list[dict], variants: list[str]) -> None:
+def _plot(out: Path, rows: list[dict], settings: list[str]) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for v in variants:
-        r = sorted((x for x in rows if x["variant"] == v), key=lambda x: x["cells"])
+    for v in settings:
+        r = sorted((x for x in rows if label(x) == v), key=lambda x: x["cells"])
         n = [x["cells"] for x in r]
         ax[0].loglog(n, [x["per_step"] / x["cells"] * 1e6 for x in r], "o-", label=v)
         ax[1].semilogx(n, [x["iterations"]["p_rgh"] for x in r], "o-", label=v)
     ax[0].set_xlabel("cells")
-    ax[0].set_ylabel("cost per cell per step [us]")
+    ax[0].set_ylabel("cost per cell and step [us]")
     ax[1].set_xlabel("cells")
     ax[1].set_ylabel("p_rgh iterations per step")
     ax[0].legend(fontsize=7)
@@ -243,6 +265,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--variants", nargs="+", choices=list(VARIANTS),
                     default=["baseline", "pcgGamg", "gamgDICGS", "pcgGamgUsgs", "pcgGamgLoose"])
     ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--no-renumber", action="store_true",
+                    help="keep snappyHexMesh's cell order (Allrun -no-renumber)")
     ap.add_argument("--append", action="store_true",
                     help="merge into OUTDIR/solvers.json (rows of the same variant and "
                          "cell size replaced)")
@@ -252,7 +276,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.report_only:
         result = json.loads((a.out / "solvers.json").read_text())
     else:
-        result = run(a.out, a.cells, a.variants, a.repeats, a.append)
+        result = run(a.out, a.cells, a.variants, a.repeats, a.append, not a.no_renumber)
     print(report(a.out, result))
     return 0
 

@@ -504,6 +504,10 @@ def main() -> None:
     ap.add_argument("--post-only", action="store_true",
                     help="rewrite table.md, summary.md and the map from OUT/stability.csv "
                     "(with --cost N: cost.md and cost.png from OUT/cost.csv)")
+    ap.add_argument("--merge", action="store_true",
+                    help="replace the runs of the chosen meshes, scenes, schemes and "
+                    "Courant settings in OUT/stability.csv, keep the others (the "
+                    "reference runs are rerun but kept from the file)")
     ap.add_argument("--cost", type=int, default=None, metavar="N",
                     help="instead of the map: the cost study on the hexahedral mesh "
                     "with N x N cells (explicit sub-cycled against semi-implicit)")
@@ -556,6 +560,16 @@ def main() -> None:
                           f"min {r.minF:.1e} over {r.maxFminusFMax:.1e} "
                           f"mass {r.massError:.1e} steps {r.steps} {r.message}",
                           flush=True)
+    if a.merge:
+        # the new runs in place of the same runs of the file; its reference
+        # runs kept (rerun only to start the others from their Courant rate)
+        key = lambda r: (r.mesh, r.scene, r.scheme, r.courant)  # noqa: E731
+        new = {key(r): r for r in results if r.courant != REFERENCE_CO}
+        old = read_results(a.out / "stability.csv")
+        results = [new.pop(key(r), r) for r in old] + list(new.values())
+        a.meshes = list(dict.fromkeys(r.mesh for r in results))
+        a.scenes = list(dict.fromkeys(r.scene for r in results))
+        a.schemes = list(dict.fromkeys(r.scheme for r in results))
     results.sort(key=lambda r: (a.meshes.index(r.mesh), a.scenes.index(r.scene),
                                 a.schemes.index(r.scheme), list(COURANT).index(r.courant)))
     a.courants = [c for c in COURANT if c in a.courants or c == REFERENCE_CO]

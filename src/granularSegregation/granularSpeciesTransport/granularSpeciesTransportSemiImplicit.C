@@ -261,9 +261,17 @@ Foam::packingLimiter::result Foam::granularSpeciesTransport::semiImplicitDrift
     PtrList<surfaceScalarField> lambdas(fs.size());
     PtrList<surfaceScalarField> gammas(fs.size());
 
+    // The fluxes of the species without a drift, as they came in: each
+    // re-solve limits them again from these, not from the last limited ones
+    PtrList<surfaceScalarField> Fother(fs.size());
+
     forAll(fs, i)
     {
-        if (phiDs.set(i))
+        if (!phiDs.set(i))
+        {
+            Fother.set(i, new surfaceScalarField("phiSegOther", F[i]));
+        }
+        else
         {
             F0.set(i, new surfaceScalarField("phiSeg0", F[i]));
             fStars.set(i, new volScalarField("fStar", fs[i]));
@@ -306,6 +314,7 @@ Foam::packingLimiter::result Foam::granularSpeciesTransport::semiImplicitDrift
         {
             if (!phiDs.set(i))
             {
+                F[i] = Fother[i];
                 continue;
             }
 
