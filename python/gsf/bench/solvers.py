@@ -8,13 +8,14 @@ benchmark (gsf benchscale: the 5 mm hopper at t = 0.5 s mapped onto each
 mesh, fixed step at the same Courant number).  Each variant replaces the
 p_rgh, p_rghFinal and U entries of the tutorial's system/fvSolution (the
 species' entry is kept); the cost per step is the long run minus the
-short run (best of the repeats below 30 000 cells; the long run writes its last step, the
-same output in every variant).  The answer: the fields after the long
-run against those of the first variant (max |difference| of U, p_rgh
-and f.fines).
+short run (best of the repeats below 30 000 cells; the long run writes
+its last step, the same output in every variant).  The answer: the
+fields after the long run against those of the first variant on the same
+mesh (max |difference| of U, p_rgh and f.fines).  The meshes are
+renumbered as the tutorial's Allrun does unless --no-renumber.
 
 Usage: gsf benchsolvers OUTDIR [--cells 0.006 0.0026 ...]
-       [--variants baseline pcgGamg ...]
+       [--variants baseline pcgGamg ...] [--no-renumber] [--append]
 Writes OUTDIR/solvers.json, solvers.csv, solvers.md and solvers.png.
 """
 from __future__ import annotations
@@ -53,10 +54,9 @@ _U_SGS = """    "U.*"
 """
 
 
-def _p(body: str, final: str = "") -> str:
+def _p(body: str) -> str:
     return ("    p_rgh\n    {\n" + body + "    }\n\n"
-            "    p_rghFinal\n    {\n        $p_rgh;\n        relTol          0;\n"
-            + final + "    }\n\n")
+            "    p_rghFinal\n    {\n        $p_rgh;\n        relTol          0;\n    }\n\n")
 
 
 _GAMG = """        solver          GAMG;
