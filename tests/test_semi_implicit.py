@@ -94,3 +94,20 @@ def test_stability_scenes_at_courant_10(case_dir):
                                            proc.stdout, re.M)]
         assert max(co) > 5
         assert r.steps < 10
+
+
+def test_stability_merge_replaces_only_the_rerun_runs():
+    """gsf stability --merge: a rerun subset replaces the same runs of the
+    file, the file's reference runs and every other run are kept."""
+    def run(mesh, courant, wall):
+        return S.Result(mesh, "emptying", "upwind", courant, 64, True, True, True, True,
+                        True, float("nan"), float("nan"), 0.0, 0.0, 0.0, 0.0, 1, wall, "")
+    old = [run("hex", S.REFERENCE_CO, 1.0), run("hex", "2, semi-implicit", 1.0),
+           run("tet", S.REFERENCE_CO, 1.0), run("tet", "2, semi-implicit", 1.0)]
+    new = [run("hex", S.REFERENCE_CO, 2.0), run("hex", "2, semi-implicit", 2.0),
+           run("hex", "5, semi-implicit", 2.0)]
+    out = S.merge_results(old, new)
+    assert [(r.mesh, r.courant, r.wall) for r in out] == [
+        ("hex", S.REFERENCE_CO, 1.0), ("hex", "2, semi-implicit", 2.0),
+        ("tet", S.REFERENCE_CO, 1.0), ("tet", "2, semi-implicit", 1.0),
+        ("hex", "5, semi-implicit", 2.0)]

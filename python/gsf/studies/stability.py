@@ -492,6 +492,17 @@ def read_results(path: Path) -> list[Result]:
     return out
 
 
+def merge_results(old: list[Result], new: list[Result]) -> list[Result]:
+    """The runs of `new` in place of the same runs (mesh, scene, scheme,
+    Courant setting) of `old`, new runs appended; the reference runs of
+    `new` dropped (rerun only to start the others from their Courant rate:
+    the file's are kept)."""
+    def key(r: Result) -> tuple[str, str, str, str]:
+        return r.mesh, r.scene, r.scheme, r.courant
+    fresh = {key(r): r for r in new if r.courant != REFERENCE_CO}
+    return [fresh.pop(key(r), r) for r in old] + list(fresh.values())
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out", type=Path)
@@ -561,12 +572,7 @@ def main() -> None:
                           f"mass {r.massError:.1e} steps {r.steps} {r.message}",
                           flush=True)
     if a.merge:
-        # the new runs in place of the same runs of the file; its reference
-        # runs kept (rerun only to start the others from their Courant rate)
-        key = lambda r: (r.mesh, r.scene, r.scheme, r.courant)  # noqa: E731
-        new = {key(r): r for r in results if r.courant != REFERENCE_CO}
-        old = read_results(a.out / "stability.csv")
-        results = [new.pop(key(r), r) for r in old] + list(new.values())
+        results = merge_results(read_results(a.out / "stability.csv"), results)
         a.meshes = list(dict.fromkeys(r.mesh for r in results))
         a.scenes = list(dict.fromkeys(r.scene for r in results))
         a.schemes = list(dict.fromkeys(r.scheme for r in results))
