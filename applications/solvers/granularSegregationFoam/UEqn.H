@@ -45,6 +45,18 @@ if (mixture.viscousStress() == granularMixture::viscousStressType::full)
 {
     UEqn -= fvc::div(muf*(mesh.Sf() & fvc::interpolate(dev2(T(fvc::grad(U))))));
 }
+else if
+(
+    mixture.viscousStress() == granularMixture::viscousStressType::fullCompact
+)
+{
+    // The face gradient with its normal row from the two cells (snGrad):
+    // the boundary faces of fvc::grad are already corrected this way
+    surfaceTensorField gradUf(fvc::interpolate(fvc::grad(U)));
+    const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
+    gradUf += nf*(fvc::snGrad(U) - (nf & gradUf));
+    UEqn -= fvc::div(muf*(mesh.Sf() & dev2(T(gradUf))));
+}
 
 UEqn.relax();
 

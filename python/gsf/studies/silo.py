@@ -216,14 +216,24 @@ def summary(rows: list[dict]) -> dict:
         if len(fine) > 1 else None,
         "sandglassReferenceExponent": exponent(*zip(*S.REFERENCE)),
         "sandglassCells": fine[0]["n"] if fine else None,
-        "meshChangeMax": change,
-        "axisymmetricExponent": None,
-        "axisymmetricDiameters": None,
-        "fillHeightChange": None,
-        "wedgeVs3DRateChange": None,
-        "wedgeVs3DCurveRMS": None,
-        "beverlooRatio": None,
+        "meshChangeMaxSandglass": change,
     }
+
+
+def merge_summary(path: Path, keys: dict) -> dict:
+    """Merge this study's keys into issue 12's summary.json (the other
+    studies' keys kept; those nobody measured null) and set meshChangeMax,
+    the larger of the sandglass's and the hopper sweep's mesh change."""
+    s = json.loads(path.read_text()) if path.exists() else {}
+    s.update(keys)
+    for k in ("axisymmetricExponent", "axisymmetricDiameters", "fillHeightChange",
+              "wedgeVs3DRateChange", "wedgeVs3DCurveRMS", "beverlooRatio"):
+        s.setdefault(k, None)
+    parts = [s.get(k) for k in ("meshChangeMaxSandglass", "meshChangeMaxHopper")]
+    parts = [abs(v) for v in parts if v is not None]
+    s["meshChangeMax"] = max(parts) if parts else None
+    path.write_text(json.dumps(s, indent=2) + "\n")
+    return s
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -240,7 +250,7 @@ def main(argv: list[str] | None = None) -> int:
                          "part of the full stress needs 1e-3 at 128 cells)")
     ap.add_argument("--refine", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--stress", choices=["full", "paper"], default=None,
+    ap.add_argument("--stress", choices=["full", "fullCompact", "paper"], default=None,
                     help="viscousStress (default full, as the reference)")
     ap.add_argument("--cap", type=float, default=None,
                     help="muMax (default 1e4, as the reference)")
@@ -285,7 +295,7 @@ def main(argv: list[str] | None = None) -> int:
     write_csv(a.out / f"{a.csv}.csv", csv_rows)
     plot(a.out, rows, a.csv)
     if a.csv == "sandglass":
-        (a.out / "summary.json").write_text(json.dumps(summary(rows), indent=2) + "\n")
+        merge_summary(a.out / "summary.json", summary(rows))
     return 0
 
 

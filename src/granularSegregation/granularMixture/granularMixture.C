@@ -40,6 +40,7 @@ Foam::granularMixture::viscousStressTypeNames
 ({
     { viscousStressType::paper, "paper" },
     { viscousStressType::full, "full" },
+    { viscousStressType::fullCompact, "fullCompact" },
 });
 
 

@@ -67,8 +67,15 @@ Usage
         air.mu    | air dynamic viscosity [Pa s]             | yes |
         fMax      | maximum packing fraction, in (0, 1]      | yes |
         solidsThreshold | f below which a cell counts as empty | no | 1e-3
-        viscousStress | paper (eq. 1) or full (Newtonian deviatoric) | no | paper
+        viscousStress | paper (eq. 1), full (Newtonian deviatoric) or fullCompact | no | paper
     \endtable
+
+    fullCompact is the full stress with the face gradient of its explicit
+    transpose part, interpolate(grad U), given the compact face-normal
+    derivative snGrad(U) of the two cells (the derivative the implicit
+    Laplacian uses, and Basilisk's face-centred stress): the normal stress
+    2 mu dU_n/dn on a face is then built from the same two cells in both
+    parts, which the wide interpolated stencil is not.
 
     The mixture owns its properties and its viscosity model; the
     segregationFlux model is owned by granularSpeciesTransport.  With
@@ -115,7 +122,8 @@ public:
     enum class viscousStressType
     {
         paper,      //!< div(mu_b grad U), eq. (1) as written
-        full        //!< plus div(mu_b dev2(T(grad U)))
+        full,       //!< plus div(mu_b dev2(T(grad U)))
+        fullCompact //!< full, the transpose's face-normal derivative compact
     };
 
     //- Names of the viscous stress forms
