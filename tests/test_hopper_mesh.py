@@ -58,3 +58,46 @@ def test_graded_cone(case_dir, refine):
     assert dz[0] > 0.8 * cell / refine
     assert 0.8 * cell < dz[-1] <= cell * (1 + 1e-6)
     assert np.all(np.diff(dz) > 0)          # growing away from the orifice
+
+
+def test_3d_orifice_region_dictionary():
+    """gsf hopper3d --refine-orifice: level 0 writes no region (the uniform
+    mesh's dictionary); level L a searchable cylinder over the orifice and
+    its arch at level L, the orifice faces at L."""
+    from gsf.mesh import hopper3d as H3
+    h = H.Hopper(cylinder_height=0.079)
+    plain = H3.snappy_dict(h, 0.005, 0)
+    assert "orificeRegion" not in plain and "refinementRegions { }" in plain
+    assert re.search(r"orifice \{ level \(0 0\);", plain)
+    s = H3.snappy_dict(h, 0.005, 3)
+    assert re.search(r"orificeRegion \{ mode inside; levels \(\(1e15 3\)\); \}", s)
+    assert re.search(r"orifice \{ level \(3 3\);", s)
+    assert re.search(r"radius\s+0.0225;", s)           # r0 + 2 cells
+    assert re.search(r"point2\s+\(0 0 0.025\);", s)     # one diameter up
+
+
+def test_3d_refined_orifice_mesh(case_dir):
+    """tutorials/hopper3D -refineOrifice 2 at 1 cm: snappyHexMesh gives a
+    valid mesh whose cells on the orifice are a quarter of the background
+    cell, and the cylinder's cells the background size."""
+    import subprocess
+    from gsf.case.foamcase import foam_env
+    case = case_dir / "hopper3D"
+    shutil.copytree(PROJECT / "tutorials" / "hopper3D", case,
+                    ignore=shutil.ignore_patterns("0", "[1-9]*", "processor*",
+                                                  "postProcessing", "log.*",
+                                                  "polyMesh", "triSurface"))
+    proc = subprocess.run(["bash", "-c", "./Allrun -cell 0.01 -refineOrifice 2 -np 1 -prepare"],
+                          cwd=case, env=foam_env(), capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "Mesh OK." in (case / "log.checkMesh").read_text()
+    c = Case(case)
+    V, C = c.cell_volumes(), c.cell_centres()
+    h = np.cbrt(V)
+    r = np.hypot(C[:, 0], C[:, 1])
+    near = (C[:, 2] < 0.004) & (r < 0.0125)
+    far = C[:, 2] > 0.06
+    assert near.sum() > 20
+    assert h[near].max() < 0.3 * 0.01
+    assert abs(np.median(h[far]) / 0.01 - 1) < 0.05

@@ -8,8 +8,17 @@ triangulated with `segments` facets around the axis; its sharp edges (the
 orifice rim, the cone-cylinder junction, the top rim) are extracted as
 features so that snapping keeps them.
 
+--refine-orifice L (issue 12, the 3D counterpart of gsf hopper
+--refine-orifice): a refinement region, a cylinder of the orifice's radius
+plus two background cells, from below the orifice to one orifice diameter
+above it (the free-fall arch and the orifice's first rows of cells), at L
+levels of snappyHexMesh's refinement (cells of cell-size / 2^L; the
+orifice faces at the same level); snappyHexMesh grades the cells back to
+the background size over nCellsBetweenLevels (2) cells per level.  L = 0
+writes the uniform mesh's dictionaries byte for byte.
+
 Usage: gsf hopper3d CASE [--cell-size 0.005]
-       [--cylinder-height 0.079] [--segments 96]
+       [--cylinder-height 0.079] [--segments 96] [--refine-orifice L]
 """
 from __future__ import annotations
 
@@ -89,7 +98,29 @@ def block_mesh_dict(h: Hopper, cell: float) -> str:
             " (0 1 5 4) (1 2 6 5) (2 3 7 6) (3 0 4 7)); }\n);\n")
 
 
-def snappy_dict(h: Hopper) -> str:
+def orifice_region(h: Hopper, cell: float, level: int) -> tuple[str, str, str]:
+    """The geometry entry, the refinementRegions entry and the orifice's
+    surface level of a refined orifice (empty and (0 0) for level 0)."""
+    if level <= 0:
+        return "", "", "(0 0)"
+    r = 0.5 * h.orifice_diameter + 2 * cell
+    z0, z1 = -2 * cell, h.orifice_diameter
+    geometry = f"""    orificeRegion
+    {{
+        // the orifice and its free-fall arch: refined {level} levels
+        type    searchableCylinder;
+        point1  (0 0 {z0:.9g});
+        point2  (0 0 {z1:.9g});
+        radius  {r:.9g};
+    }}
+"""
+    region = f"orificeRegion {{ mode inside; levels ((1e15 {level})); }}"
+    return geometry, region, f"({level} {level})"
+
+
+def snappy_dict(h: Hopper, cell: float = 0.005, refine_level: int = 0) -> str:
+    geometry, region, orifice_level = orifice_region(h, cell, refine_level)
+    regions = f"refinementRegions {{ {region} }}" if region else "refinementRegions { }"
     return HEADER.format(cls="dictionary", loc="system", obj="snappyHexMeshDict") + f"""
 castellatedMesh true;
 snap            true;
@@ -104,7 +135,7 @@ geometry
         // patch names as the wedge case: walls, orifice, top
         regions {{ walls {{ name walls; }} orifice {{ name orifice; }} top {{ name top; }} }}
     }}
-}}
+{geometry}}}
 
 castellatedMeshControls
 {{
@@ -121,13 +152,13 @@ castellatedMeshControls
             regions
             {{
                 walls   {{ level (0 0); patchInfo {{ type wall; }} }}
-                orifice {{ level (0 0); patchInfo {{ type patch; }} }}
+                orifice {{ level {orifice_level}; patchInfo {{ type patch; }} }}
                 top     {{ level (0 0); patchInfo {{ type patch; }} }}
             }}
         }}
     }}
     resolveFeatureAngle 30;
-    refinementRegions {{ }}
+    {regions}
     locationInMesh (1e-4 2e-4 {0.5 * h.height:.6g});
     allowFreeStandingZoneFaces true;
 }}
@@ -186,14 +217,14 @@ hopper.stl
 """
 
 
-def write(case: Path, h: Hopper, cell: float, segments: int) -> None:
+def write(case: Path, h: Hopper, cell: float, segments: int, refine_level: int = 0) -> None:
     tri = case / "constant" / "triSurface"
     tri.mkdir(parents=True, exist_ok=True)
     (tri / "hopper.stl").write_text(stl(h, segments, cell))
     sysd = case / "system"
     sysd.mkdir(parents=True, exist_ok=True)
     (sysd / "blockMeshDict").write_text(block_mesh_dict(h, cell))
-    (sysd / "snappyHexMeshDict").write_text(snappy_dict(h))
+    (sysd / "snappyHexMeshDict").write_text(snappy_dict(h, cell, refine_level))
     (sysd / "surfaceFeatureExtractDict").write_text(feature_dict())
 
 
@@ -204,9 +235,14 @@ def main() -> None:
     ap.add_argument("--cylinder-height", type=float, default=0.079)
     ap.add_argument("--segments", type=int, default=96,
                     help="facets around the axis")
+    ap.add_argument("--refine-orifice", type=int, default=0, metavar="L",
+                    help="refinement levels of the orifice region (cells of "
+                         "cell-size / 2^L there; 0: uniform)")
     a = ap.parse_args()
+    if a.refine_orifice < 0:
+        ap.error(f"--refine-orifice {a.refine_orifice}: must be 0 or more")
     h = Hopper(cylinder_height=a.cylinder_height)
-    write(a.case, h, a.cell_size, a.segments)
+    write(a.case, h, a.cell_size, a.segments, a.refine_orifice)
     print(f"wrote {a.case}/constant/triSurface/hopper.stl and the blockMesh, "
           "snappyHexMesh and surfaceFeatureExtract dictionaries")
 
