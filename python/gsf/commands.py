@@ -42,6 +42,8 @@ COMMANDS: dict[str, str] = {
     "hopperconvergence": "gsf.studies.hopperconvergence",
     "segregation": "gsf.studies.segregation",
     "silo": "gsf.studies.silo",
+    "siloaxi": "gsf.studies.siloaxi",
+    "wedge3d": "gsf.studies.wedge3d",
     # calibration
     "demcalibrate": "gsf.demcalibrate.__main__",
     # benchmark

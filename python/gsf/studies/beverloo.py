@@ -47,13 +47,30 @@ class Run:
     mu_max: float = 100.0
     max_co: float = 0.25
     mu_constant: float = 0.0     # > 0: the paper's constant viscosity instead
+    refine: float = 1.0          # orifice refinement (gsf hopper --refine-orifice)
+    stress: str = ""             # viscousStress; "": the tutorial's (paper)
+    max_dt: float = 0.0          # maxDeltaT [s]; 0: the tutorial's
+    stop: float = 0.6            # discharged fraction at which the run stops
 
     @property
     def name(self) -> str:
         visc = (f"mu{self.mu_constant:g}" if self.mu_constant > 0
                 else f"cap{self.mu_max:g}")
-        return (f"D{self.diameter * 1e3:.0f}mm_fill{self.fill * 1e3:.0f}mm_"
-                f"dx{self.cell_size * 1e4:.0f}_{visc}")
+        name = (f"D{self.diameter * 1e3:g}mm_fill{self.fill * 1e3:g}mm_"
+                if self.refine != 1 or self.stress or self.max_dt or self.stop != 0.6 else
+                f"D{self.diameter * 1e3:.0f}mm_fill{self.fill * 1e3:.0f}mm_")
+        name += f"dx{self.cell_size * 1e4:.0f}_{visc}"
+        # the options of issue 12's sweep; absent from the names of the
+        # runs before them, so that --reuse finds those
+        if self.refine != 1:
+            name += f"_refine{self.refine:g}"
+        if self.stress:
+            name += f"_{self.stress}"
+        if self.max_dt > 0:
+            name += f"_dt{self.max_dt:g}"
+        if self.stop != 0.6:
+            name += f"_stop{self.stop:g}"
+        return name
 
 
 def _set(text: str, key: str, value: str) -> str:
@@ -68,7 +85,7 @@ def prepare(run: Run, root: Path) -> Case:
     case = copy_inputs(TUTORIAL, root)
     h = Hopper(orifice_diameter=run.diameter,
                cylinder_height=run.fill + HEADSPACE)
-    write_wedge(root, h, run.cell_size)
+    write_wedge(root, h, run.cell_size, run.refine)
     case.run("blockMesh")
     shutil.copytree(root / "0.orig", root / "0", dirs_exist_ok=True)
     sf = root / "system" / "setFieldsDict"
@@ -85,14 +102,18 @@ def prepare(run: Run, root: Path) -> Case:
                f"granularViscosity\n{{\n    {visc}\n}}", t, flags=re.S)
     t = re.sub(r"segregationFlux\s*\{.*?\n\}", "segregationFlux { model none; }",
                t, flags=re.S)
+    if run.stress:
+        t = _set(t, "viscousStress", run.stress)
     gp.write_text(t)
     cd = root / "system" / "controlDict"
     t = cd.read_text()
     t = _set(t, "endTime", "20")
     t = _set(t, "maxCo", f"{run.max_co:g}")
+    if run.max_dt > 0:
+        t = _set(t, "maxDeltaT", f"{run.max_dt:g}")
     t = _set(t, "writeInterval", "100")
     t = _set(t, "radii", f"({run.diameter / 2:.6g})")
-    t = _set(t, "stopAtFraction", "0.6")
+    t = _set(t, "stopAtFraction", f"{run.stop:g}")
     cd.write_text(t)
     return case
 
@@ -139,7 +160,7 @@ def execute(run: Run, out: Path, reuse: bool = False) -> dict[str, float]:
     tt = tab["time"]
     m = (tab["mass.fines"] + tab["mass.coarse"]) * SCALE
     # the cylinder phase, and its two halves for the steadiness
-    end = min(0.6, 1 - cone_fraction(run))
+    end = min(run.stop, 1 - cone_fraction(run))
     mid = 0.5 * (0.1 + end)
     W, w1, w2 = rate(tt, m, 0.1, end), rate(tt, m, 0.1, mid), rate(tt, m, mid, end)
     np.savetxt(out / f"{run.name}.csv", np.c_[tt, m], delimiter=",",
