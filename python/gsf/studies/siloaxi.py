@@ -89,14 +89,16 @@ def orifice_state(case: Case) -> dict:
     """The row of cells on the orifice at the last written time (in the
     steady window): volume-weighted solids fraction and downward speed, and
     the speed over sqrt(g D)."""
-    z = case.cell_centres()[:, 2]
+    C = case.cell_centres()
+    z, r = C[:, 2], np.hypot(C[:, 0], C[:, 1])
     V = case.cell_volumes()
     row = z < z.min() * (1 + 1e-6) + 1e-9
     t = case.times()[-1]
     f = case.read_field("f", t)[row]
     w = -case.read_field("U", t)[row, 2]
     return {"fOrifice": float(np.sum(V[row] * f) / np.sum(V[row])),
-            "uOrifice": float(np.sum(V[row] * w) / np.sum(V[row]))}
+            "uOrifice": float(np.sum(V[row] * w) / np.sum(V[row])),
+            "uAxis": float(w[np.argmin(r[row])])}
 
 
 def execute(run: B.Run, work: Path, reuse: bool) -> dict:
@@ -108,6 +110,7 @@ def execute(run: B.Run, work: Path, reuse: bool) -> dict:
                                 * (run.diameter - K_BEVERLOO * D_MEAN) ** 2.5))
     row.update(orifice_state(case))
     row["uOverSqrtGD"] = row["uOrifice"] / math.sqrt(9.81 * run.diameter)
+    row["uAxisOverSqrtGD"] = row["uAxis"] / math.sqrt(9.81 * run.diameter)
     row["ratio"] = row["W"] / row["W_beverloo"]
     row["ratio_cone"] = row["ratio"] / CONE_FACTOR
     return row
@@ -211,7 +214,7 @@ def plot(out: Path, rows: list[dict], meshes, res: dict, work: Path,
 
 
 KEYS = ["name", "D", "fill", "cell", "refine", "cells", "W", "W_first", "W_second",
-        "W_beverloo", "ratio", "ratio_cone", "fOrifice", "uOrifice", "uOverSqrtGD",
+        "W_beverloo", "ratio", "ratio_cone", "fOrifice", "uOrifice", "uOverSqrtGD", "uAxisOverSqrtGD",
         "wall_s", "outTop", "balance"]
 
 
