@@ -109,3 +109,16 @@ def test_wedge3d_prepare(case_dir, tutorial):
     for f in ("system/fvSchemes", "system/fvSolution", "0.orig/U", "Allrun"):
         assert (case_dir / "c" / f).read_text() == (src / f).read_text()
     assert not (case_dir / "c" / "0").exists()
+
+
+def test_wedge3d_slip_walls(case_dir):
+    """--walls slip replaces the Coulomb walls' U condition, and only it."""
+    from gsf.case.foamcase import PROJECT
+    from gsf.studies import wedge3d as W3
+    src = PROJECT / "tutorials" / "shortHopper6040"
+    W3.prepare(src, case_dir / "c", 0.35, "slip")
+    u = (case_dir / "c" / "0.orig" / "U").read_text()
+    assert "coulombWallFriction" not in u
+    assert re.search(r"\n    walls\s*\{ type slip; \}", u)
+    ref = (src / "0.orig" / "U").read_text()
+    assert u.count("type") == ref.count("type") and "front           { type wedge; }" in u

@@ -10,8 +10,9 @@ maxDeltaT 1e-4 s (below 0.25 rho dx^2/eta of the flowing zone,
 validation/silo/report.md), and the cone's axial cells graded towards the
 orifice (gsf hopper --refine-orifice N).  W is the slope of the hopper's
 mass while the free surface is in the cylinder, from 10 % to 35 %
-discharged (the run stops there; the surface is then still in the
-cylinder for every fill but the shortest, which stops at the cone).
+discharged (the run stops there; by volume the surface is then still in
+the cylinder for every fill: the cylinder holds 51 % of the 3.15 cm fill's
+inventory, 68 % of the 6.3 cm fill's).
 
 The meshes are named CELL:N (cell size [m], orifice refinement); the
 last two of --meshes are the two finest, between which the mesh change of

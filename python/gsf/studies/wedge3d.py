@@ -19,7 +19,7 @@ cover).
 
 Usage:
     gsf wedge3d OUT [--work DIR] [--cell 0.005] [--level 2] [--stop 0.35]
-        [--np 2] [--summary validation/silo/summary.json] [--reuse]
+        [--np 2] [--walls slip] [--summary validation/silo/summary.json] [--reuse]
 """
 from __future__ import annotations
 
@@ -44,8 +44,10 @@ IGNORE = shutil.ignore_patterns("0", "[1-9]*", "processor*", "postProcessing",
                                 "log.*", "polyMesh", "triSurface", "*.foam")
 
 
-def prepare(src: Path, root: Path, stop: float) -> None:
-    """Copy a tutorial and set mu(I), the full stress and the step limit."""
+def prepare(src: Path, root: Path, stop: float, walls: str = "") -> None:
+    """Copy a tutorial and set mu(I), the full stress and the step limit;
+    walls: "" the tutorial's Coulomb walls, else the U condition of the
+    walls (slip: the wall friction out of the comparison)."""
     if root.exists():
         shutil.rmtree(root)
     shutil.copytree(src, root, ignore=IGNORE)
@@ -63,6 +65,12 @@ def prepare(src: Path, root: Path, stop: float) -> None:
     t = _set(t, "writeInterval", "100")
     t = _set(t, "stopAtFraction", f"{stop:g}")
     cd.write_text(t)
+    if walls:
+        u = root / "0.orig" / "U"
+        t, n = re.subn(r"(\n    walls\s*\{)[^}]*\}", rf"\1 type {walls}; }}", u.read_text())
+        if n != 1:
+            raise KeyError(f"{u}: no walls entry")
+        u.write_text(t)
 
 
 def run(root: Path, args: list[str]) -> float:
@@ -103,6 +111,9 @@ def main(argv: list[str] | None = None) -> int:
                          "graded to cell / 2^level at the orifice")
     ap.add_argument("--stop", type=float, default=0.35)
     ap.add_argument("--np", type=int, default=2, help="MPI ranks of the 3D run")
+    ap.add_argument("--walls", default="",
+                    help="U condition of the walls instead of the tutorials' "
+                         "Coulomb friction (e.g. slip); not merged into --summary")
     ap.add_argument("--summary", type=Path, default=None)
     ap.add_argument("--reuse", action="store_true")
     a = ap.parse_args(argv)
@@ -116,11 +127,12 @@ def main(argv: list[str] | None = None) -> int:
                ["-cell", f"{a.cell:g}", "-refineOrifice", f"{a.level}",
                 "-np", f"{a.np}"]),
     }
-    res = {"cell": a.cell, "orificeCell": a.cell / 2 ** a.level, "stop": a.stop}
+    res = {"cell": a.cell, "orificeCell": a.cell / 2 ** a.level, "stop": a.stop,
+           "walls": a.walls or "coulombWallFriction"}
     for name, (src, scale, args) in cases.items():
         root = work / name
         if not (a.reuse and (root / "wallTime").exists()):
-            prepare(src, root, a.stop)
+            prepare(src, root, a.stop, a.walls)
             run(root, args)
         res[name] = measure(root, scale, a.stop)
         print(f"{name}: {res[name]['cells']} cells, rate {res[name]['rate']:.5f} kg/s, "
@@ -137,11 +149,12 @@ def main(argv: list[str] | None = None) -> int:
         for i in range(n):
             fh.write(f"{res['wedge']['binCentres'][i]:.6g},{res['wedge']['fines'][i]:.6g},"
                      f"{res['3D']['fines'][i]:.6g}\n")
-    merge_summary(a.summary or a.out / "summary.json", {
-        "wedgeVs3DRateChange": res["rateChange"],
-        "wedgeVs3DCurveRMS": res["curveRMS"],
-        "wedgeVs3DCurveTo": res["curveTo"],
-    })
+    if not a.walls:
+        merge_summary(a.summary or a.out / "summary.json", {
+            "wedgeVs3DRateChange": res["rateChange"],
+            "wedgeVs3DCurveRMS": res["curveRMS"],
+            "wedgeVs3DCurveTo": res["curveTo"],
+        })
     print(json.dumps({k: res[k] for k in ("rateChange", "curveRMS", "curveMax", "curveTo")}))
     return 0
 
