@@ -7,17 +7,23 @@ Measured (validation/silo/report.md): Q = 1.626, 5.7 % below the
 reference, steady to 0.1 % over the last second; with the `paper` stress
 (no transpose part) 1.811, 5.1 % above.  The bound, 7 %, is the measured
 error plus the spread of this VM's runs; the plateau, the mass balance
-and the bounds of f are checked as well.
+and the bounds of f are checked as well.  With `viscousStress
+fullCompact` (the transpose part's face gradient with the compact normal
+row) the same case gives 1.6066, 6.8 % below (at 64 cells, W = 0.31325, it
+is within 0.2 % of `full`); its bound is 8 % on the same reasoning.
 """
 import numpy as np
+import pytest
 
 from gsf.case import sandglass as S
 
 W, QREF = S.REFERENCE[-1]
 
 
-def test_sandglass_rate_against_reference(case_dir):
-    s = S.Sandglass(W=W, n=32, max_delta_t=0.01, extra_solution={"n_outer": 3})
+@pytest.mark.parametrize("stress,bound", [("full", 0.07), ("fullCompact", 0.08)])
+def test_sandglass_rate_against_reference(case_dir, stress, bound):
+    s = S.Sandglass(W=W, n=32, max_delta_t=0.01, extra_solution={"n_outer": 3},
+                    stress=stress)
     case = S.build(case_dir, s)
     case.run("granularSegregationFoam", timeout=300)
     d = case.read_table("postProcessing/discharge/0/granularDischarge.dat")
@@ -27,7 +33,7 @@ def test_sandglass_rate_against_reference(case_dir):
     err = Q / QREF - 1
     print(f"Q {Q:.4f} against {QREF} ({100 * err:+.2f} %)")
     assert abs(d["time"][-1] - S.T_END) < 1e-9
-    assert abs(err) < 0.07
+    assert abs(err) < bound
     # a steady discharge over the last second (t 3-4): no stick-slip
     late = q[tk[1:] > 3.0]
     assert late.max() - late.min() < 0.01 * Q
