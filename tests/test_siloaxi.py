@@ -74,6 +74,12 @@ def test_analyse_mesh_and_fill_change():
     assert res["meshChange"]["0.021"] == pytest.approx(0.0)
     assert res["fillHeightChange"] == pytest.approx(1.025 / 0.99 - 1)
     assert set(res["exponent"]) == {"0.0025:4", "0.0025:8"}
+    assert res["meshChange"] and res["meshChangeMax"] == pytest.approx(0.02)
+    # a finer bulk mesh for one diameter counts against the finest mesh
+    rows.append(_row(0.021, 0.00125, 4, 0.17 * 0.95))
+    res = S.analyse(rows, meshes, 0.021)
+    assert res["checkChange"]["0.00125:4@0.021"] == pytest.approx(-0.05)
+    assert res["meshChangeMax"] == pytest.approx(0.05)
     # a run that burst out of the top is not in the fits
     rows.append(dict(_row(0.042, 0.0025, 8, 5.0), outTop=0.1))
     assert S.analyse(rows, meshes, 0.021)["diameters"]["0.0025:8"] == [0.015, 0.021, 0.03]

@@ -146,6 +146,15 @@ def analyse(rows: list[dict], meshes: list[tuple[float, float]],
         prev = {r["D"]: r["W"] for r in at(meshes[-2])}
         res["meshChange"] = {f"{r['D']:g}": r["W"] / prev[r["D"]] - 1
                              for r in finest if r["D"] in prev}
+    # the --check meshes (finer bulk cells) against the finest mesh
+    at_finest = {r["D"]: r["W"] for r in finest}
+    checks = [r for r in rows if (r["cell"], r["refine"]) not in meshes
+              and abs(r["fill"] - FILL) < 1e-9 and r["D"] in at_finest]
+    res["checkChange"] = {f"{r['cell']:g}:{r['refine']:g}@{r['D']:g}":
+                          r["W"] / at_finest[r["D"]] - 1 for r in checks}
+    res["meshChangeMax"] = max([abs(v) for v in res.get("meshChange", {}).values()]
+                               + [abs(v) for v in res["checkChange"].values()],
+                               default=None)
     res["beverlooRatio"] = {f"{r['D']:g}": r["ratio"] for r in finest}
     res["beverlooRatioConeFactor"] = {f"{r['D']:g}": r["ratio_cone"] for r in finest}
     fills = sorted((r for r in rows if abs(r["D"] - fill_D) < 1e-9
@@ -267,8 +276,7 @@ def main(argv: list[str] | None = None) -> int:
         "axisymmetricExponent": res["exponent"].get(fine),
         "axisymmetricDiameters": res["diameters"].get(fine),
         "beverlooExponent": res["exponentBeverloo"].get(fine),
-        "meshChangeMaxHopper": (max(abs(v) for v in res["meshChange"].values())
-                                if res.get("meshChange") else None),
+        "meshChangeMaxHopper": res["meshChangeMax"],
         "fillHeightChange": res.get("fillHeightChange"),
         "beverlooRatio": res["beverlooRatio"],
     })
