@@ -44,7 +44,7 @@ def test_prepared_case(case_dir):
     nr, _, nzy = cells_for(h, 0.0025)
     nzc, grading = orifice_grading(h.cone_height, 0.0025, 4)
     assert grading == 4
-    assert S.cells(Case(case_dir)) == nr * (nzc + nzy)
+    assert Case(case_dir).n_cells() == nr * (nzc + nzy)
 
 
 def test_exponents():

@@ -45,6 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from gsf.case.foamcase import Case
+from gsf.physics.rheology import G, beverloo
 from gsf.studies import beverloo as B
 from gsf.studies.silo import merge_summary
 
@@ -78,14 +79,6 @@ def balance(case: Case) -> float:
     return float(np.max(np.abs(B.discharge_table(case)["balanceError"])))
 
 
-def cells(case: Case) -> int:
-    owner = (case.root / "constant" / "polyMesh" / "owner").read_text()
-    for tok in owner.split("note")[1].split():
-        if tok.strip('"').startswith("nCells:"):
-            return int(tok.strip('"').split(":")[1])
-    raise RuntimeError(f"{case.root}: no nCells in the owner file's note")
-
-
 def orifice_state(case: Case) -> dict:
     """The row of cells on the orifice at the last written time (in the
     steady window): volume-weighted solids fraction and downward speed, and
@@ -105,13 +98,13 @@ def orifice_state(case: Case) -> dict:
 def execute(run: B.Run, work: Path, reuse: bool) -> dict:
     row = B.execute(run, work, reuse)
     case = Case(work / run.name)
-    row.update(refine=run.refine, cells=cells(case), balance=balance(case),
+    row.update(refine=run.refine, cells=case.n_cells(), balance=balance(case),
                name=run.name,
-               W_beverloo=float(C_BEVERLOO * RHO_BULK * math.sqrt(9.81)
-                                * (run.diameter - K_BEVERLOO * D_MEAN) ** 2.5))
+               W_beverloo=float(beverloo(run.diameter, D_MEAN, RHO_BULK,
+                                         C_BEVERLOO, K_BEVERLOO)))
     row.update(orifice_state(case))
-    row["uOverSqrtGD"] = row["uOrifice"] / math.sqrt(9.81 * run.diameter)
-    row["uAxisOverSqrtGD"] = row["uAxis"] / math.sqrt(9.81 * run.diameter)
+    row["uOverSqrtGD"] = row["uOrifice"] / math.sqrt(G * run.diameter)
+    row["uAxisOverSqrtGD"] = row["uAxis"] / math.sqrt(G * run.diameter)
     row["ratio"] = row["W"] / row["W_beverloo"]
     row["ratio_cone"] = row["ratio"] / CONE_FACTOR
     return row
@@ -178,7 +171,7 @@ def plot(out: Path, rows: list[dict], meshes, res: dict, work: Path,
     fig, ax = plt.subplots(figsize=(5.8, 4.4))
     Dall = np.array([r["D"] for r in rows])
     Dl = np.geomspace(Dall.min() * 0.9, Dall.max() * 1.1, 60)
-    Wb = C_BEVERLOO * RHO_BULK * math.sqrt(9.81) * (Dl - K_BEVERLOO * D_MEAN) ** 2.5
+    Wb = beverloo(Dl, D_MEAN, RHO_BULK, C_BEVERLOO, K_BEVERLOO)
     ax.loglog(Dl * 100, Wb, "k-", label="Beverloo, C 0.58, k 1.5")
     ax.loglog(Dl * 100, Wb * CONE_FACTOR, "k--", label="x (tan 30)^-0.35")
     for mesh, mark in zip(meshes, ("^", "o", "s", "v", "D")):

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gsf.case.foamcase import PROJECT, foam_env
+from gsf.case.foamcase import PROJECT, Case, foam_env
 from gsf.mesh.hopper import FULL_SCALE
 from gsf.post.discharge import measured_rate, read_discharge, segregation_in_time
 from gsf.studies.beverloo import _set
@@ -84,11 +84,6 @@ def run(root: Path, args: list[str]) -> float:
     return wall
 
 
-def n_cells(root: Path) -> int:
-    owner = (root / "constant" / "polyMesh" / "owner").read_text(errors="replace")
-    return int(re.search(r"nCells:\s*(\d+)", owner).group(1))
-
-
 def measure(root: Path, scale: float, stop: float) -> dict:
     t = read_discharge(root)
     x, fines = segregation_in_time(t, "fines", BINS)
@@ -97,7 +92,7 @@ def measure(root: Path, scale: float, stop: float) -> dict:
             "binCentres": x[reached].tolist(), "fines": fines[reached].tolist(),
             "balance": float(np.abs(t["balanceError"]).max()),
             "discharged": float(t["dischargedFraction"][-1]),
-            "cells": n_cells(root),
+            "cells": Case(root).n_cells(),
             "wallS": float((root / "wallTime").read_text())}
 
 
