@@ -154,6 +154,9 @@ def mutations() -> list[Mutation]:
     add("viscousStress full", GP, set_(GP, "viscousStress", "full"), "valid")
     add("viscousStress abc", GP, set_(GP, "viscousStress", "abc"), "error",
         "viscousStress")
+    add("faceViscosity harmonic", GP, set_(GP, "faceViscosity", "harmonic"), "valid")
+    add("faceViscosity abc", GP, set_(GP, "faceViscosity", "abc"), "error",
+        "faceViscosity", fast=True)
     add("species (coarse), f.fines present", GP, set_(GP, "species", "(coarse)"),
         "error", "f.fines", fast=True)
     add("species with air", GP, set_(GP, "species", "(fines coarse air)"),

@@ -11,6 +11,9 @@ and the bounds of f are checked as well.  With `viscousStress
 fullCompact` (the transpose part's face gradient with the compact normal
 row) the same case gives 1.6066, 6.8 % below (at 64 cells, W = 0.31325, it
 is within 0.2 % of `full`); its bound is 8 % on the same reasoning.
+`fullDivFree` (the transpose part as (grad U) & grad(mu)) gives 1.6224,
+5.9 % below: bound 7 %; `faceViscosity harmonic` with `full` 1.6595,
+3.7 % below: bound 5 %.
 """
 import numpy as np
 import pytest
@@ -20,10 +23,12 @@ from gsf.case import sandglass as S
 W, QREF = S.REFERENCE[-1]
 
 
-@pytest.mark.parametrize("stress,bound", [("full", 0.07), ("fullCompact", 0.08)])
-def test_sandglass_rate_against_reference(case_dir, stress, bound):
+@pytest.mark.parametrize("stress,face,bound", [
+    ("full", "linear", 0.07), ("fullCompact", "linear", 0.08),
+    ("fullDivFree", "linear", 0.07), ("full", "harmonic", 0.05)])
+def test_sandglass_rate_against_reference(case_dir, stress, face, bound):
     s = S.Sandglass(W=W, n=32, max_delta_t=0.01, extra_solution={"n_outer": 3},
-                    stress=stress)
+                    stress=stress, face_viscosity=face)
     case = S.build(case_dir, s)
     case.run("granularSegregationFoam", timeout=300)
     d = case.read_table("postProcessing/discharge/0/granularDischarge.dat")

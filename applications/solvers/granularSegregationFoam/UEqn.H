@@ -31,7 +31,7 @@ runState::setStage(runTime, "momentum predictor");
 
 mixture.correctViscosity();
 
-const surfaceScalarField muf("muf", fvc::interpolate(mixture.mu()));
+const surfaceScalarField muf("muf", mixture.muf());
 
 fvVectorMatrix UEqn
 (
@@ -56,6 +56,16 @@ else if
     const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
     gradUf += nf*(fvc::snGrad(U) - (nf & gradUf));
     UEqn -= fvc::div(muf*(mesh.Sf() & dev2(T(gradUf))));
+}
+else if
+(
+    mixture.viscousStress() == granularMixture::viscousStressType::fullDivFree
+)
+{
+    // div(mu (grad U)^T) = mu grad(div U) + (grad U) & grad(mu): the first
+    // term is zero for a solenoidal velocity and is dropped; grad(mu) from
+    // the face viscosity of the Laplacian
+    UEqn -= (fvc::grad(U) & fvc::grad(muf));
 }
 
 UEqn.relax();

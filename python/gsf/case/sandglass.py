@@ -70,6 +70,7 @@ class Sandglass:
     max_co: float = 0.5
     max_delta_t: float = 0.01    # the reference's DT
     write_interval: float = 0.5
+    face_viscosity: str = "linear"  # faceViscosity: linear | harmonic
     extra_solution: dict = field(default_factory=dict)
 
     @property
@@ -177,7 +178,9 @@ def granular_properties(s: Sandglass) -> str:
     return T.granular_properties(
         {"grains": (s.d, 1.0)}, f_max=1.0, viscosity=viscosity,
         air=(s.rho_air, s.mu_air),
-        extra=f"viscousStress {s.stress};\n",
+        extra=f"viscousStress {s.stress};\n" + (
+            f"faceViscosity {s.face_viscosity};\n"
+            if s.face_viscosity != "linear" else ""),
     )
 
 

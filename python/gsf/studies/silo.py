@@ -49,7 +49,7 @@ def run_one(work: Path, W: float, n: int, outer: int, max_dt: float,
     row = {
         "W": W, "n": n, "refine": refine, "nOuter": outer, "maxDeltaT": max_dt,
         "stress": s.stress, "muMax": s.mu_max, "muMin": s.floor,
-        "cells": int(f.size), "Q": Q, "Qref": REF.get(W, float("nan")),
+        "faceViscosity": s.face_viscosity, "cells": int(f.size), "Q": Q, "Qref": REF.get(W, float("nan")),
         "relError": Q / REF[W] - 1 if W in REF else float("nan"),
         "tEnd": float(d["time"][-1]), "steps": int(len(d["time"])),
         "wallS": wall, "exitCode": proc.returncode,
@@ -64,21 +64,22 @@ def run_one(work: Path, W: float, n: int, outer: int, max_dt: float,
 
 def arrest(work: Path, n: int, cap: float, W: float = 0.31325,
            t_close: float = 1.0, t_end: float = 3.0, outer: int = 3,
-           max_dt: float = 0.01) -> list[dict]:
+           max_dt: float = 0.01, **variant) -> list[dict]:
     """Static zones stay static: discharge for t_close, close the orifice
     (a no-slip floor) at that written time, restart, and record the bed's
     kinetic energy per unit depth, its largest speed and its centre of
     mass every 0.1 to t_end.  The cap's Newtonian creep sets the floor:
     a bed under a Coulomb stress mu_s p creeps at a shear rate of about
-    mu_s p / muMax."""
+    mu_s p / muMax.  variant: other Sandglass fields (stress, mu_min)."""
     from gsf.case import dictedit
 
-    root = work / f"arrest_n{n}_cap{cap:g}"
+    tag = "".join(f"_{k}{v}" for k, v in sorted(variant.items()))
+    root = work / f"arrest_n{n}_cap{cap:g}{tag}"
     if root.exists():
         shutil.rmtree(root)
     s = S.Sandglass(W=W, n=n, mu_max=cap, end_time=t_close,
                     write_interval=t_close, max_delta_t=max_dt,
-                    extra_solution={"n_outer": outer})
+                    extra_solution={"n_outer": outer}, **variant)
     case = S.build(root, s)
     case.run("granularSegregationFoam", log="log.open", timeout=6 * 3600)
     S.close_orifice(case, f"{t_close:g}")
@@ -167,7 +168,7 @@ def plot(out: Path, rows: list[dict], name: str = "sandglass") -> None:
     plt.close(fig)
 
 
-def plot_arrest(out: Path, rows: list[dict]) -> None:
+def plot_arrest(out: Path, rows: list[dict], name: str = "arrest") -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -182,7 +183,7 @@ def plot_arrest(out: Path, rows: list[dict]) -> None:
     ax.set_ylabel("kinetic energy of the bed per unit depth")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / "arrest.png", dpi=110)
+    fig.savefig(out / f"{name}.png", dpi=110)
     plt.close(fig)
 
 
@@ -250,10 +251,14 @@ def main(argv: list[str] | None = None) -> int:
                          "part of the full stress needs 1e-3 at 128 cells)")
     ap.add_argument("--refine", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--stress", choices=["full", "fullCompact", "paper"], default=None,
+    ap.add_argument("--stress", default=None,
+                    choices=["full", "fullCompact", "fullDivFree", "paper"],
                     help="viscousStress (default full, as the reference)")
     ap.add_argument("--cap", type=float, default=None,
                     help="muMax (default 1e4, as the reference)")
+    ap.add_argument("--face-viscosity", default=None,
+                    choices=["linear", "harmonic"],
+                    help="faceViscosity of granularProperties (default linear)")
     ap.add_argument("--mu-min", type=float, default=None,
                     help="muMin (default sqrt(d^3), as the reference)")
     ap.add_argument("--csv", default="sandglass",
@@ -267,20 +272,24 @@ def main(argv: list[str] | None = None) -> int:
     a.out.mkdir(parents=True, exist_ok=True)
     work = a.work or a.out / "cases"
     work.mkdir(parents=True, exist_ok=True)
+    variant = {k: v for k, v in (("stress", a.stress), ("mu_max", a.cap),
+                                 ("mu_min", a.mu_min),
+                                 ("face_viscosity", a.face_viscosity))
+               if v is not None}
     if a.arrest:
         jobs = [(n, cap) for n in a.n for cap in a.arrest]
+        av = {k: v for k, v in variant.items() if k != "mu_max"}
         with ThreadPoolExecutor(a.jobs) as ex:
-            parts = list(ex.map(lambda nc: arrest(work, nc[0], nc[1],
-                                                  outer=a.outer, max_dt=a.max_dt), jobs))
+            parts = list(ex.map(lambda nc: arrest(work, nc[0], nc[1], outer=a.outer,
+                                                  max_dt=a.max_dt, **av), jobs))
         rows = [r for p in parts for r in p]
-        write_csv(a.out / "arrest.csv", rows)
-        plot_arrest(a.out, rows)
+        name = "arrest" if a.csv == "sandglass" else a.csv
+        write_csv(a.out / f"{name}.csv", rows)
+        plot_arrest(a.out, rows, name)
         for r in rows:
             print(f"n {r['n']} cap {r['muMax']:g} t {r['time']:.2f}: KE {r['kineticEnergy']:.3e}, "
                   f"max speed {r['maxSpeedGrains']:.3e} (creep {r['creepSpeed']:.1e})")
         return 0
-    variant = {k: v for k, v in (("stress", a.stress), ("mu_max", a.cap),
-                                 ("mu_min", a.mu_min)) if v is not None}
     todo = [(W, n) for n in a.n for W in a.W]
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda wn: run_one(work, wn[0], wn[1], a.outer,

@@ -41,6 +41,14 @@ Foam::granularMixture::viscousStressTypeNames
     { viscousStressType::paper, "paper" },
     { viscousStressType::full, "full" },
     { viscousStressType::fullCompact, "fullCompact" },
+    { viscousStressType::fullDivFree, "fullDivFree" },
+});
+
+const Foam::Enum<Foam::granularMixture::faceViscosityType>
+Foam::granularMixture::faceViscosityTypeNames
+({
+    { faceViscosityType::linear, "linear" },
+    { faceViscosityType::harmonic, "harmonic" },
 });
 
 
@@ -313,6 +321,15 @@ Foam::granularMixture::granularMixture(const fvMesh& mesh)
             viscousStressType::paper
         )
     ),
+    faceViscosity_
+    (
+        faceViscosityTypeNames.getOrDefault
+        (
+            "faceViscosity",
+            *this,
+            faceViscosityType::linear
+        )
+    ),
     readIndex_(0),
     strictKeywords_(false)
 {
@@ -334,7 +351,7 @@ Foam::granularMixture::granularMixture(const fvMesh& mesh)
         ({
             "species", "air", "fMax", "solidsThreshold", "viscousStress",
             "granularViscosity", "segregationFlux", "bulkFlow",
-            "strictKeywords"
+            "strictKeywords", "faceViscosity"
         });
         valid.append(names_);
         inputChecks::checkKeywords(*this, valid, strictKeywords_);
@@ -556,6 +573,25 @@ void Foam::granularMixture::correctViscosity()
 }
 
 
+Foam::tmp<Foam::surfaceScalarField> Foam::granularMixture::muf() const
+{
+    if (faceViscosity_ == faceViscosityType::harmonic)
+    {
+        // 1/mu bounded: a zero viscosity (a patch at p = 0) gives a zero
+        // face viscosity, as the linear interpolate's patch value
+        const dimensionedScalar muSmall
+        (
+            "muSmall",
+            dimDynamicViscosity,
+            VSMALL
+        );
+        return 1.0/fvc::interpolate(1.0/max(mu_, muSmall));
+    }
+
+    return fvc::interpolate(mu_);
+}
+
+
 void Foam::granularMixture::correct()
 {
     correctDensity();
@@ -579,6 +615,12 @@ bool Foam::granularMixture::read()
         "viscousStress",
         *this,
         viscousStressType::paper
+    );
+    faceViscosity_ = faceViscosityTypeNames.getOrDefault
+    (
+        "faceViscosity",
+        *this,
+        faceViscosityType::linear
     );
 
     viscosity_.clear();

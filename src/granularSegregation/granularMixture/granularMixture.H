@@ -67,7 +67,8 @@ Usage
         air.mu    | air dynamic viscosity [Pa s]             | yes |
         fMax      | maximum packing fraction, in (0, 1]      | yes |
         solidsThreshold | f below which a cell counts as empty | no | 1e-3
-        viscousStress | paper (eq. 1), full (Newtonian deviatoric) or fullCompact | no | paper
+        viscousStress | paper (eq. 1), full (Newtonian deviatoric), fullCompact or fullDivFree | no | paper
+        faceViscosity | linear or harmonic face value of mu in the momentum equation | no | linear
     \endtable
 
     fullCompact is the full stress with the face gradient of its explicit
@@ -76,6 +77,24 @@ Usage
     Laplacian uses, and Basilisk's face-centred stress): the normal stress
     2 mu dU_n/dn on a face is then built from the same two cells in both
     parts, which the wide interpolated stencil is not.
+
+    faceViscosity harmonic takes 1/mu_f as the linear interpolate of 1/mu
+    (Patankar 1980, sec. 4.2-3: the face coefficient that keeps the flux, here
+    the shear stress, continuous across a face between cells of very
+    different viscosity): a face between a capped static cell (mu_max) and a
+    flowing one gets about twice the flowing cell's viscosity instead of
+    half the cap, so a shear band between a static zone and the flow is
+    not widened by half a cell of capped viscosity.
+
+    fullDivFree is the full stress with its transpose part written for a
+    solenoidal velocity: div(mu (grad U)^T) = mu grad(div U)
+    + (grad U) & grad(mu), and the first term dropped. What remains is
+    explicit too, but it vanishes where the viscosity is uniform (a capped
+    static zone, a uniform flowing layer): the explicit grad-div operator
+    mu grad(div U) of the cell-centred velocity, which is not solenoidal on
+    a collocated mesh, is gone (validation/silo/report.md: the sandglass's
+    rate moves by 1-3 % and its mesh dependence stays; the part with
+    grad(mu) is what falls with refinement).
 
     The mixture owns its properties and its viscosity model; the
     segregationFlux model is owned by granularSpeciesTransport.  With
@@ -123,11 +142,22 @@ public:
     {
         paper,      //!< div(mu_b grad U), eq. (1) as written
         full,       //!< plus div(mu_b dev2(T(grad U)))
-        fullCompact //!< full, the transpose's face-normal derivative compact
+        fullCompact, //!< full, the transpose's face-normal derivative compact
+        fullDivFree  //!< full, its transpose part as grad(U) & grad(mu_b)
     };
 
     //- Names of the viscous stress forms
     static const Enum<viscousStressType> viscousStressTypeNames;
+
+    //- Face value of the bulk viscosity in the momentum equation
+    enum class faceViscosityType
+    {
+        linear,     //!< the mean of the two cells'
+        harmonic    //!< 1/mu_f the mean of the two cells' 1/mu
+    };
+
+    //- Names of the face viscosity forms
+    static const Enum<faceViscosityType> faceViscosityTypeNames;
 
 
 private:
@@ -169,6 +199,9 @@ private:
 
         //- Form of the viscous stress
         viscousStressType viscousStress_;
+
+        //- Face viscosity of the momentum equation
+        faceViscosityType faceViscosity_;
 
         //- Granular pseudo-viscosity model
         autoPtr<granularViscosityModel> viscosity_;
@@ -274,6 +307,15 @@ public:
             {
                 return viscousStress_;
             }
+
+            //- Face viscosity form
+            faceViscosityType faceViscosity() const
+            {
+                return faceViscosity_;
+            }
+
+            //- The bulk viscosity on the faces, by faceViscosity
+            tmp<surfaceScalarField> muf() const;
 
             //- Number of re-reads of the dictionary during the run (0:
             //- as read at the start)
