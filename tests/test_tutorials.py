@@ -214,3 +214,52 @@ def test_hopper3d_snappy_smoke(case_dir):
     assert np.abs(t["balanceError"]).max() < 1e-12
     assert t["dischargedFraction"][-1] > 0.001
     assert abs(t["outOther"][-1]) < 1e-12
+
+
+def _entry(text: str, key: str) -> str:
+    import re
+    m = re.search(rf"(?:^|\n)\s*{key}\s+([^;]*);", text)
+    return m.group(1).strip() if m else ""
+
+
+def test_mu_i_option_sets_the_validated_numerics(case_dir):
+    """shortHopper6040 -muI and hopper3D -muI (caseSetMuI, issue 12): the muI
+    model with the cap 100, the full stress, maxCo 0.5 and maxDeltaT 1e-4 s,
+    and the orifice refined by default (the wedge's cone graded 8 times, the
+    3D orifice region at level 2); -refineOrifice still chooses; the
+    paper's constant stays the default."""
+    from gsf.case.foamcase import Case
+
+    def prepare(name, sub, *args):
+        case = case_dir / sub / name
+        shutil.copytree(TUTORIALS / name, case,
+                        ignore=shutil.ignore_patterns("0", "[1-9]*", "processor*",
+                                                      "postProcessing", "log.*",
+                                                      "polyMesh", "triSurface"))
+        proc = subprocess.run(["bash", "-c", f"./Allrun {' '.join(args)} -prepare"],
+                              cwd=case, env=foam_env(), capture_output=True,
+                              text=True, timeout=600)
+        assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+        return case
+
+    wedge = prepare("shortHopper6040", "muI", "-muI", "-coarse")
+    gp = (wedge / "constant/granularProperties").read_text()
+    cd = (wedge / "system/controlDict").read_text()
+    import re
+    assert re.search(r"granularViscosity\s*\{[^}]*\bmodel\s+muI;", gp), gp
+    assert "muMax 100" in gp
+    assert _entry(gp, "viscousStress") == "full"
+    assert float(_entry(cd, "maxDeltaT")) == 1e-4
+    assert float(_entry(cd, "maxCo")) == 0.5
+    uniform = prepare("shortHopper6040", "muI1", "-muI", "-coarse", "-refineOrifice", "1")
+    plain = prepare("shortHopper6040", "paper", "-coarse")
+    n8, n1, n0 = (Case(c).n_cells() for c in (wedge, uniform, plain))
+    assert n8 > n1 == n0, (n8, n1, n0)
+    gp0 = (plain / "constant/granularProperties").read_text()
+    assert _entry(gp0, "viscousStress") == "paper" and "constantCoeffs" in gp0
+    assert float(_entry((plain / "system/controlDict").read_text(), "maxDeltaT")) == 0.01
+
+    h3 = prepare("hopper3D", "muI", "-muI", "-cell", "0.01", "-np", "1")
+    assert _entry((h3 / "constant/granularProperties").read_text(), "viscousStress") == "full"
+    assert float(_entry((h3 / "system/controlDict").read_text(), "maxDeltaT")) == 1e-4
+    assert "levels ((1e15 2))" in (h3 / "system/snappyHexMeshDict").read_text()
