@@ -46,3 +46,25 @@ def test_sandglass_rate_against_reference(case_dir, stress, face, bound):
     assert np.abs(d["outOther"]).max() < 1e-9 * d["mass.grains"][0]
     f = case.read_field("f.grains")
     assert f.min() > -1e-12 and f.max() < 1 + 1e-4
+
+
+def test_sandglass_mapped_start(case_dir):
+    """gsf silo --start-from N: the case starts from the flow of the N-cell
+    case at t = 0.5 (mapFields), not from rest: its first inventory is the
+    coarse case's at t = 0.5 (grains already gone), its first rates are
+    not the from-rest start's, and its mass balance holds."""
+    from gsf.studies import silo
+    row = silo.run_one(case_dir, W, 32, outer=1, max_dt=0.01, refine=1.0,
+                       start_from=16)
+    assert row["startFrom"] == 16 and row["exitCode"] == 0
+    from gsf.case.foamcase import Case
+    case = Case(row["case"])
+    d = case.read_table("postProcessing/discharge/0/granularDischarge.dat")
+    V0 = d["mass.grains"][0] / S.depth(case)
+    full = S.WIDTH * S.FILL               # the grains at rest
+    assert V0 < full - 0.3, (V0, full)    # t = 0.5 at Q ~ 1.6: ~0.5 gone
+    q = np.loadtxt(case.root / "rate.csv", delimiter=",", skiprows=1)
+    # flowing from the start: measured 0.42 Q; from rest the first sample
+    # is below 0.05 Q in every sweep (rates.png)
+    assert q[0, 1] > 0.25 * row["Q"]
+    assert row["massBalance"] < 1e-9

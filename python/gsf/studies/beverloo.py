@@ -51,13 +51,15 @@ class Run:
     stress: str = ""             # viscousStress; "": the tutorial's (paper)
     max_dt: float = 0.0          # maxDeltaT [s]; 0: the tutorial's
     stop: float = 0.6            # discharged fraction at which the run stops
+    face: str = ""               # faceViscosity; "": the tutorial's (linear)
 
     @property
     def name(self) -> str:
         visc = (f"mu{self.mu_constant:g}" if self.mu_constant > 0
                 else f"cap{self.mu_max:g}")
         name = (f"D{self.diameter * 1e3:g}mm_fill{self.fill * 1e3:g}mm_"
-                if self.refine != 1 or self.stress or self.max_dt or self.stop != 0.6 else
+                if self.refine != 1 or self.stress or self.max_dt or self.stop != 0.6
+                or self.face else
                 f"D{self.diameter * 1e3:.0f}mm_fill{self.fill * 1e3:.0f}mm_")
         name += f"dx{self.cell_size * 1e4:.0f}_{visc}"
         # the options of issue 12's sweep; absent from the names of the
@@ -70,6 +72,8 @@ class Run:
             name += f"_dt{self.max_dt:g}"
         if self.stop != 0.6:
             name += f"_stop{self.stop:g}"
+        if self.face:
+            name += f"_{self.face}"
         return name
 
 
@@ -104,6 +108,8 @@ def prepare(run: Run, root: Path) -> Case:
                t, flags=re.S)
     if run.stress:
         t = _set(t, "viscousStress", run.stress)
+    if run.face:
+        t = t.rstrip("\n") + f"\n\nfaceViscosity {run.face};\n"
     gp.write_text(t)
     cd = root / "system" / "controlDict"
     t = cd.read_text()

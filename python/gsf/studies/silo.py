@@ -23,20 +23,32 @@ from gsf.case import sandglass as S
 from gsf.report import write_csv
 
 REF = dict(S.REFERENCE)
+#: --start-from: the time of the coarse flow that starts the fine case
+START_TIME = 0.5
 
 
 def run_one(work: Path, W: float, n: int, outer: int, max_dt: float,
-            refine: float, **variant) -> dict:
-    """variant: other Sandglass fields (stress, mu_max, mu_min), in the
-    case's name."""
+            refine: float, start_from: int = 0, **variant) -> dict:
+    """variant: other Sandglass fields (stress, mu_max, mu_min,
+    face_viscosity), in the case's name.  start_from N: the case starts
+    from the flow of the N-cell case at t = START_TIME (mapFields), not
+    from rest."""
     tag = f"W{W:.6g}_n{n}_r{refine:g}_o{outer}_dt{max_dt:g}" + "".join(
         f"_{k}{v:g}" if isinstance(v, float) else f"_{k}{v}" for k, v in variant.items())
+    if start_from:
+        tag += f"_from{start_from}"
     root = work / tag
     if root.exists():
         shutil.rmtree(root)
     s = S.Sandglass(W=W, n=n, refine=refine, max_delta_t=max_dt,
                     extra_solution={"n_outer": outer}, **variant)
     case = S.build(root, s)
+    if start_from:
+        src = S.build(root / "start", S.Sandglass(
+            W=W, n=start_from, refine=refine, max_delta_t=max_dt, end_time=START_TIME,
+            write_interval=START_TIME, extra_solution={"n_outer": outer}, **variant))
+        src.run("granularSegregationFoam", timeout=6 * 3600)
+        case.run("mapFields", "start", "-consistent", "-sourceTime", f"{START_TIME:g}")
     t0 = time.time()
     proc = case.run("granularSegregationFoam", check=False, timeout=6 * 3600)
     wall = time.time() - t0
@@ -49,7 +61,7 @@ def run_one(work: Path, W: float, n: int, outer: int, max_dt: float,
     row = {
         "W": W, "n": n, "refine": refine, "nOuter": outer, "maxDeltaT": max_dt,
         "stress": s.stress, "muMax": s.mu_max, "muMin": s.floor,
-        "faceViscosity": s.face_viscosity, "cells": int(f.size), "Q": Q, "Qref": REF.get(W, float("nan")),
+        "faceViscosity": s.face_viscosity, "startFrom": start_from, "cells": int(f.size), "Q": Q, "Qref": REF.get(W, float("nan")),
         "relError": Q / REF[W] - 1 if W in REF else float("nan"),
         "tEnd": float(d["time"][-1]), "steps": int(len(d["time"])),
         "wallS": wall, "exitCode": proc.returncode,
@@ -256,6 +268,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="viscousStress (default full, as the reference)")
     ap.add_argument("--cap", type=float, default=None,
                     help="muMax (default 1e4, as the reference)")
+    ap.add_argument("--start-from", type=int, default=0,
+                    help="start every case from the flow of this many cells "
+                         f"at t = {START_TIME:g} (mapFields) instead of from rest")
     ap.add_argument("--face-viscosity", default=None,
                     choices=["linear", "harmonic"],
                     help="faceViscosity of granularProperties (default linear)")
@@ -264,6 +279,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--csv", default="sandglass",
                     help="name of the CSV/PNG/JSON outputs (default sandglass: "
                          "sandglass.csv, sandglass.png, rates.png, summary.json)")
+    ap.add_argument("--summary-key", default="",
+                    help="also merge {W, n, Q, Qref} of the runs into "
+                         "OUT/summary.json under this key (e.g. sandglassHarmonic)")
     ap.add_argument("--arrest", nargs="*", type=float, default=[],
                     help="viscosity caps of the arrest study (closed orifice "
                          "after t = 1) on the meshes of --n; none: skipped")
@@ -293,7 +311,8 @@ def main(argv: list[str] | None = None) -> int:
     todo = [(W, n) for n in a.n for W in a.W]
     with ThreadPoolExecutor(a.jobs) as ex:
         rows = list(ex.map(lambda wn: run_one(work, wn[0], wn[1], a.outer,
-                                              a.max_dt, a.refine, **variant), todo))
+                                              a.max_dt, a.refine, a.start_from,
+                                              **variant), todo))
     for r in rows:
         print(f"W {r['W']:.6g} n {r['n']}: Q {r['Q']:.4f} (ref {r['Qref']:.4f}, "
               f"{100 * r['relError']:+.1f} %), {r['steps']} steps, {r['wallS']:.0f} s",
@@ -305,6 +324,15 @@ def main(argv: list[str] | None = None) -> int:
     plot(a.out, rows, a.csv)
     if a.csv == "sandglass":
         merge_summary(a.out / "summary.json", summary(rows))
+    if a.summary_key:
+        # {W, n, Q, Qref} per run under that key of OUT/summary.json; rows
+        # of other meshes already there are kept
+        path = a.out / "summary.json"
+        old = json.loads(path.read_text()).get(a.summary_key, []) if path.exists() else []
+        ns = {r["n"] for r in rows}
+        new = [r for r in old if r["n"] not in ns] + [
+            {"W": r["W"], "n": r["n"], "Q": r["Q"], "Qref": r["Qref"]} for r in rows]
+        merge_summary(path, {a.summary_key: sorted(new, key=lambda r: (r["n"], r["W"]))})
     return 0
 
 

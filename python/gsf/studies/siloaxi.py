@@ -68,9 +68,10 @@ def parse_mesh(text: str) -> tuple[float, float]:
     return float(cell), float(refine or 1)
 
 
-def make_run(D: float, mesh: tuple[float, float], fill: float = FILL) -> B.Run:
+def make_run(D: float, mesh: tuple[float, float], fill: float = FILL,
+             face: str = "", max_dt: float = 1e-4) -> B.Run:
     return B.Run(D, fill, mesh[0], max_co=0.5, refine=mesh[1],
-                 stress="full", max_dt=1e-4, stop=STOP)
+                 stress="full", max_dt=max_dt, stop=STOP, face=face)
 
 
 def balance(case: Case) -> float:
@@ -236,6 +237,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--fills", type=float, nargs="*", default=[0.0315, 0.126],
                     help="other fill heights [m], on the finest mesh")
     ap.add_argument("--fill-diameter", type=float, default=0.021)
+    ap.add_argument("--face-viscosity", default="", choices=["", "linear", "harmonic"],
+                    help="faceViscosity of the runs (default: the tutorial's, linear)")
+    ap.add_argument("--max-dt", type=float, default=1e-4,
+                    help="maxDeltaT [s] of the runs (default 1e-4)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--summary", type=Path, default=None,
                     help="issue 12's summary.json to merge the keys into "
@@ -247,11 +252,12 @@ def main(argv: list[str] | None = None) -> int:
     work = a.work or a.out / "cases"
     work.mkdir(parents=True, exist_ok=True)
     meshes = [parse_mesh(m) for m in a.meshes]
-    runs = [make_run(D, m) for m in reversed(meshes) for D in a.diameters]
-    runs += [make_run(a.fill_diameter, meshes[-1], f) for f in a.fills]
+    opt = dict(face=a.face_viscosity, max_dt=a.max_dt)
+    runs = [make_run(D, m, **opt) for m in reversed(meshes) for D in a.diameters]
+    runs += [make_run(a.fill_diameter, meshes[-1], f, **opt) for f in a.fills]
     for c in a.check:
         mesh, _, D = c.partition("@")
-        runs.append(make_run(float(D), parse_mesh(mesh)))
+        runs.append(make_run(float(D), parse_mesh(mesh), **opt))
     # the longest first, so that two jobs finish together
     with ThreadPoolExecutor(a.jobs) as pool:
         rows = list(pool.map(lambda r: execute(r, work, a.reuse), runs))
