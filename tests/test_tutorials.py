@@ -259,6 +259,9 @@ def test_mu_i_option_sets_the_validated_numerics(case_dir):
     assert _entry(gp0, "viscousStress") == "paper" and "constantCoeffs" in gp0
     assert float(_entry((plain / "system/controlDict").read_text(), "maxDeltaT")) == 0.01
 
+    fine = prepare("shortHopper6040", "muIfine", "-muI", "-fine")
+    assert float(_entry((fine / "system/controlDict").read_text(), "maxDeltaT")) == 5e-5
+
     h3 = prepare("hopper3D", "muI", "-muI", "-cell", "0.01", "-np", "1")
     assert _entry((h3 / "constant/granularProperties").read_text(), "viscousStress") == "full"
     assert float(_entry((h3 / "system/controlDict").read_text(), "maxDeltaT")) == 1e-4
