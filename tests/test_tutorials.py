@@ -217,9 +217,8 @@ def test_hopper3d_snappy_smoke(case_dir):
 
 
 def _entry(text: str, key: str) -> str:
-    import re
-    m = re.search(rf"(?:^|\n)\s*{key}\s+([^;]*);", text)
-    return m.group(1).strip() if m else ""
+    from gsf.case import dictedit
+    return dictedit.get(text, key) or ""
 
 
 def test_mu_i_option_sets_the_validated_numerics(case_dir):
@@ -245,8 +244,7 @@ def test_mu_i_option_sets_the_validated_numerics(case_dir):
     wedge = prepare("shortHopper6040", "muI", "-muI", "-coarse")
     gp = (wedge / "constant/granularProperties").read_text()
     cd = (wedge / "system/controlDict").read_text()
-    import re
-    assert re.search(r"granularViscosity\s*\{[^}]*\bmodel\s+muI;", gp), gp
+    assert _entry(gp, "granularViscosity/model") == "muI", gp
     assert "muMax 100" in gp
     assert _entry(gp, "viscousStress") == "full"
     assert float(_entry(cd, "maxDeltaT")) == 1e-4
