@@ -101,3 +101,46 @@ def test_3d_refined_orifice_mesh(case_dir):
     assert near.sum() > 20
     assert h[near].max() < 0.3 * 0.01
     assert abs(np.median(h[far]) / 0.01 - 1) < 0.05
+
+
+def test_3d_ogrid_is_the_true_hopper(case_dir):
+    """gsf hopper --ogrid (hopper3D/Allrun -ogrid): the full 3D hopper as a
+    blockMesh O-grid, checkMesh OK, the cell count of its blocks, the volume
+    within 0.2 % of the hopper's (the 4n-sided polygon of the arcs: its
+    deficit is 1 - sin(2 pi/4n)/(2 pi/4n)), no axis or wedge patch, every
+    wall point on the cone or the cylinder to round-off (no staircase), and
+    the cone graded to the orifice as the wedge's."""
+    h = H.Hopper(cylinder_height=0.079)
+    cell, refine = 0.005, 4.0
+    case = Case(case_dir)
+    H.write_ogrid(case.root, h, cell, refine)
+    for f in ("controlDict", "fvSchemes", "fvSolution"):
+        shutil.copy(PROJECT / "tutorials" / "hopper3D" / "system" / f, case.root / "system" / f)
+    case.run("blockMesh")
+    log = case.run("checkMesh").stdout
+    assert "Mesh OK." in log, log[-2000:]
+    n, m = H.ogrid_cells(h, cell)
+    _, _, nzy = H.cells_for(h, cell)
+    nzc, _ = H.orifice_grading(h.cone_height, cell, refine)
+    vol = case.cell_volumes()
+    assert len(vol) == (n * n + 4 * n * m) * (nzc + nzy)
+    a = 2 * np.pi / (4 * n)
+    deficit = 1 - np.sin(a) / a
+    assert vol.sum() == pytest.approx(h.volume_2pi() * (1 - deficit), rel=2e-3)
+    assert abs(vol.sum() / h.volume_2pi() - 1) < 2e-3
+    boundary = (case.root / "constant" / "polyMesh" / "boundary").read_text()
+    names = re.findall(r"\n\s*(\w+)\s*\n\s*\{", boundary)
+    assert sorted(set(names) - {"FoamFile"}) == ["orifice", "top", "walls"]
+    # the wall points: on r = radius_at(z)
+    text = (case.root / "constant" / "polyMesh" / "points").read_text()
+    pts = np.array(re.findall(r"\(([-0-9.e+]+) ([-0-9.e+]+) ([-0-9.e+]+)\)", text), float)
+    r = np.hypot(pts[:, 0], pts[:, 1])
+    rw = np.array([h.radius_at(z) for z in pts[:, 2]])
+    on_wall = r > rw * (1 - 1e-6)
+    assert np.all(r <= rw * (1 + 1e-9))
+    # every level's wall ring: 4n points
+    levels = np.unique(np.round(pts[:, 2], 12))
+    assert len(levels) == nzc + nzy + 1
+    assert on_wall.sum() == 4 * n * len(levels)
+    dz = np.diff(levels[levels <= h.cone_height + 1e-12])
+    assert dz[0] <= cell / refine * (1 + 1e-6)

@@ -7,9 +7,12 @@ sides are OpenFOAM wedge patches (front, back).  Patches: orifice (bottom),
 walls (cone and cylinder), top (open top of the cylinder), front, back.
 
 With --gmsh the same hopper is written as a gmsh .geo (unstructured
-triangles rotated into one layer of prisms), see gmsh_geo().
+triangles rotated into one layer of prisms), see gmsh_geo().  With --ogrid
+the full 3D hopper is written as a blockMesh O-grid (patches orifice,
+walls, top; the wall the true cone and cylinder, no axis), see
+ogrid_block_mesh_dict().
 
-Usage: gsf hopper CASE [--cylinder-height 0.063 ...] [--gmsh]
+Usage: gsf hopper CASE [--cylinder-height 0.063 ...] [--gmsh | --ogrid]
 """
 from __future__ import annotations
 
@@ -227,8 +230,124 @@ def write_wedge(case: Path, h: Hopper, cell_size: float, refine: float = 1.0) ->
     return out
 
 
+#: O-grid: radius of the core square's corners, as a fraction of the wall
+#: radius at the same height; its sides bulge to OGRID_BULGE times the
+#: half-side (between the straight 1 and the circle sqrt(2))
+OGRID_CORE = 0.6
+OGRID_BULGE = 1.1
+
+
+def ogrid_cells(h: Hopper, cell_size: float) -> tuple[int, int]:
+    """Cells of the full 3D O-grid for a target cell size at the cylinder
+    wall: n along each side of the core square (a quarter of the
+    circumference), m radially across the ring."""
+    R = 0.5 * h.cylinder_diameter
+    n = max(4, round(0.5 * math.pi * R / cell_size))
+    a = OGRID_CORE * R / math.sqrt(2.0)
+    m = max(2, round((R - 0.5 * (a + OGRID_CORE * R)) / cell_size))
+    return n, m
+
+
+
+def ogrid_block_mesh_dict(h: Hopper, n: int, m: int, nz_cone: int, nz_cyl: int,
+                          cone_grading: float = 1.0) -> str:
+    """blockMeshDict text of the full 3D hopper as an O-grid: per axial
+    segment (cone, cylinder) a core block of n x n cells and four ring
+    blocks of n x m, the wall edges arcs, so the cone and the cylinder
+    walls are the true surfaces (not a staircase) and there is no axis
+    (no collapsed cells).  The same axial cells as the wedge (cells_for,
+    orifice_grading): the cone's cells graded by cone_grading from the
+    orifice."""
+    r0 = 0.5 * h.orifice_diameter
+    R = 0.5 * h.cylinder_diameter
+    levels = [(0.0, r0), (h.cone_height, R), (h.height, R)]
+    pts, edges = [], []
+    for k, (z, rw) in enumerate(levels):
+        rc = OGRID_CORE * rw
+        for j in range(4):                                   # core corners
+            t = math.radians(45 + 90 * j)
+            pts.append((rc * math.cos(t), rc * math.sin(t), z))
+        for j in range(4):                                   # wall points
+            t = math.radians(45 + 90 * j)
+            pts.append((rw * math.cos(t), rw * math.sin(t), z))
+        b = 8 * k
+        rb = OGRID_BULGE * rc / math.sqrt(2.0)
+        for j in range(4):
+            t = math.radians(90 + 90 * j)
+            j1 = (j + 1) % 4
+            edges.append(f"    arc {b + j} {b + j1} ({rb * math.cos(t):.12g} "
+                         f"{rb * math.sin(t):.12g} {z:.12g})")
+            edges.append(f"    arc {b + 4 + j} {b + 4 + j1} ({rw * math.cos(t):.12g} "
+                         f"{rw * math.sin(t):.12g} {z:.12g})")
+    verts = "\n".join(f"    ({x:.12g} {y:.12g} {z:.12g})" for x, y, z in pts)
+
+    def c(k, j):
+        return 8 * k + j % 4
+
+    def o(k, j):
+        return 8 * k + 4 + j % 4
+
+    blocks, orifice, top, walls = [], [], [], []
+    for k, (nz, g) in enumerate([(nz_cone, cone_grading), (nz_cyl, 1.0)]):
+        lo, hi = k, k + 1
+        core = [c(lo, j) for j in range(4)] + [c(hi, j) for j in range(4)]
+        blocks.append(f"    hex ({' '.join(map(str, core))}) ({n} {n} {nz}) "
+                      f"simpleGrading (1 1 {g:.12g})")
+        for j in range(4):
+            ring = [c(lo, j + 1), c(lo, j), o(lo, j), o(lo, j + 1),
+                    c(hi, j + 1), c(hi, j), o(hi, j), o(hi, j + 1)]
+            blocks.append(f"    hex ({' '.join(map(str, ring))}) ({n} {m} {nz}) "
+                          f"simpleGrading (1 1 {g:.12g})")
+            walls.append(f"({o(lo, j)} {o(lo, j + 1)} {o(hi, j + 1)} {o(hi, j)})")
+    orifice.append(f"({c(0, 0)} {c(0, 3)} {c(0, 2)} {c(0, 1)})")
+    top.append(f"({c(2, 0)} {c(2, 1)} {c(2, 2)} {c(2, 3)})")
+    for j in range(4):
+        orifice.append(f"({c(0, j + 1)} {o(0, j + 1)} {o(0, j)} {c(0, j)})")
+        top.append(f"({c(2, j + 1)} {c(2, j)} {o(2, j)} {o(2, j + 1)})")
+    nl = "\n"
+    return HEADER + f"""
+scale 1;
+
+vertices
+(
+{verts}
+);
+
+blocks
+(
+{nl.join(blocks)}
+);
+
+edges
+(
+{nl.join(edges)}
+);
+
+boundary
+(
+    orifice {{ type patch; faces ({' '.join(orifice)}); }}
+    top     {{ type patch; faces ({' '.join(top)}); }}
+    walls   {{ type wall;  faces ({' '.join(walls)}); }}
+);
+
+mergePatchPairs ();
+"""
+
+
+def write_ogrid(case: Path, h: Hopper, cell_size: float, refine: float = 1.0) -> Path:
+    """Write the case's system/blockMeshDict of the full 3D O-grid at a cell
+    size, the cone graded to the orifice as write_wedge's."""
+    n, m = ogrid_cells(h, cell_size)
+    _, _, nzy = cells_for(h, cell_size)
+    nzc, grading = orifice_grading(h.cone_height, cell_size, refine)
+    out = Path(case) / "system" / "blockMeshDict"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(ogrid_block_mesh_dict(h, n, m, nzc, nzy, grading))
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="Write a hopper wedge blockMeshDict.")
+    ap = argparse.ArgumentParser(description="Write a hopper wedge blockMeshDict (or the full 3D O-grid, or a gmsh .geo).")
     ap.add_argument("case", type=Path, help="case folder (system/ is written)")
     ap.add_argument("--cylinder-diameter", type=float, default=0.105)
     ap.add_argument("--cylinder-height", type=float, default=0.063)
@@ -243,6 +362,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="write system/hopper.geo (unstructured) instead of blockMeshDict")
     ap.add_argument("--full3d", action="store_true",
                     help="with --gmsh: the full 3D hopper instead of the wedge slice")
+    ap.add_argument("--ogrid", action="store_true",
+                    help="the full 3D hopper as a blockMesh O-grid (true cone and "
+                         "cylinder walls, no axis; the wedge's axial cells and "
+                         "--refine-orifice)")
     args = ap.parse_args(argv)
 
     h = Hopper(args.cylinder_diameter, args.cylinder_height, args.orifice_diameter,
@@ -258,8 +381,17 @@ def main(argv: list[str] | None = None) -> int:
                        else gmsh_geo(h, args.cell_size))
         print(f"{out}: cone height {h.cone_height:.4f} m, cell size {args.cell_size}")
         return 0
+    if args.ogrid and args.gmsh:
+        ap.error("--ogrid is a blockMesh mesh: not with --gmsh")
     nr, _, nzy = cells_for(h, args.cell_size)
     nzc, grading = orifice_grading(h.cone_height, args.cell_size, args.refine_orifice)
+    if args.ogrid:
+        n, m = ogrid_cells(h, args.cell_size)
+        out = write_ogrid(args.case, h, args.cell_size, args.refine_orifice)
+        print(f"{out}: cone height {h.cone_height:.4f} m, O-grid core {n} x {n}, ring "
+              f"4 x {n} x {m}, axial {nzc} + {nzy}, {(n * n + 4 * n * m) * (nzc + nzy)} cells"
+              + (f", cone graded {grading:g}" if grading != 1 else ""))
+        return 0
     out = write_wedge(args.case, h, args.cell_size, args.refine_orifice)
     print(f"{out}: cone height {h.cone_height:.4f} m, cells {nr} x ({nzc} + {nzy})"
           + (f", cone graded {grading:g} (orifice cell {args.cell_size / grading:g} m)"

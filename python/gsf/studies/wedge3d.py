@@ -1,25 +1,28 @@
 """The wedge and the full 3D hopper with mu(I) (issue 12, point 6): the
 paper's short hopper meshed as the 5 degree wedge (blockMesh, the cone
 graded to the orifice) and in 3D (snappyHexMesh with the orifice's
-refinement region), both with the orifice cells at the same size, the same
+refinement region, or with --mesh3d ogrid the blockMesh O-grid whose walls
+are the true cone and cylinder), both with the orifice cells at the same
+size, the same
 case files otherwise, and the issue-12 numerics: the muI model with its
 defaults, the full stress, maxCo 0.5, maxDeltaT 1e-4 s.  The paper's
 segregation closures stay on (the tutorials'), so that the outflow
 composition can be compared.
 
 Each run stops at --stop discharged.  Compared: the discharge rate from 10 %
-to the stop (full hopper: the wedge's times 360/5), the outflow fines
+to the stop or --rate-to (full hopper: the wedge's times 360/5), the outflow fines
 fraction in 20 bins of the discharged fraction over the bins reached by
 both, the mass balance and the wall time.
 
 Writes OUT/wedge3d.json and OUT/wedge3d.csv (the two curves) and merges
 wedgeVs3DRateChange (3D over wedge minus 1) and wedgeVs3DCurveRMS into
 --summary (with wedgeVs3DCurveTo, the discharged fraction the curves
-cover).
+cover, and wedgeVs3DMesh, the 3D mesh).
 
 Usage:
     gsf wedge3d OUT [--work DIR] [--cell 0.005] [--level 2] [--stop 0.35]
-        [--np 2] [--walls slip] [--summary validation/silo/summary.json] [--reuse]
+        [--np 2] [--walls slip] [--mesh3d ogrid] [--rate-to 0.35]
+        [--summary validation/silo/summary.json] [--reuse]
 """
 from __future__ import annotations
 
@@ -85,6 +88,7 @@ def run(root: Path, args: list[str]) -> float:
 
 
 def measure(root: Path, scale: float, stop: float) -> dict:
+    """stop: the end of the rate's window (from 10 % discharged)."""
     t = read_discharge(root)
     x, fines = segregation_in_time(t, "fines", BINS)
     reached = x + 0.5 / BINS <= t["dischargedFraction"][-1] + 1e-9
@@ -105,10 +109,17 @@ def main(argv: list[str] | None = None) -> int:
                     help="orifice refinement levels in 3D; the wedge's cone is "
                          "graded to cell / 2^level at the orifice")
     ap.add_argument("--stop", type=float, default=0.35)
+    ap.add_argument("--rate-to", type=float, default=None,
+                    help="end of the rate's window, discharged fraction (from 0.1; "
+                         "default --stop): a run to a later --stop compares the "
+                         "composition curves further")
     ap.add_argument("--np", type=int, default=2, help="MPI ranks of the 3D run")
     ap.add_argument("--walls", default="",
                     help="U condition of the walls instead of the tutorials' "
                          "Coulomb friction (e.g. slip); not merged into --summary")
+    ap.add_argument("--mesh3d", choices=("snappy", "ogrid"), default="snappy",
+                    help="the 3D mesh: snappyHexMesh (the tutorial's default) or the "
+                         "blockMesh O-grid (hopper3D/Allrun -ogrid: true walls, no axis)")
     ap.add_argument("--summary", type=Path, default=None)
     ap.add_argument("--reuse", action="store_true")
     a = ap.parse_args(argv)
@@ -120,16 +131,17 @@ def main(argv: list[str] | None = None) -> int:
                   ["-cell", f"{a.cell:g}", "-refineOrifice", f"{2 ** a.level:g}"]),
         "3D": (PROJECT / "tutorials" / "hopper3D", 1.0,
                ["-cell", f"{a.cell:g}", "-refineOrifice", f"{a.level}",
-                "-np", f"{a.np}"]),
+                "-np", f"{a.np}"] + (["-ogrid"] if a.mesh3d == "ogrid" else [])),
     }
     res = {"cell": a.cell, "orificeCell": a.cell / 2 ** a.level, "stop": a.stop,
-           "walls": a.walls or "coulombWallFriction"}
+           "rateTo": a.rate_to or a.stop,
+           "walls": a.walls or "coulombWallFriction", "mesh3d": a.mesh3d}
     for name, (src, scale, args) in cases.items():
         root = work / name
         if not (a.reuse and (root / "wallTime").exists()):
             prepare(src, root, a.stop, a.walls)
             run(root, args)
-        res[name] = measure(root, scale, a.stop)
+        res[name] = measure(root, scale, a.rate_to or a.stop)
         print(f"{name}: {res[name]['cells']} cells, rate {res[name]['rate']:.5f} kg/s, "
               f"{res[name]['wallS']:.0f} s, balance {res[name]['balance']:.1e}", flush=True)
     n = min(len(res["wedge"]["fines"]), len(res["3D"]["fines"]))
@@ -149,6 +161,7 @@ def main(argv: list[str] | None = None) -> int:
             "wedgeVs3DRateChange": res["rateChange"],
             "wedgeVs3DCurveRMS": res["curveRMS"],
             "wedgeVs3DCurveTo": res["curveTo"],
+            "wedgeVs3DMesh": a.mesh3d,
         })
     print(json.dumps({k: res[k] for k in ("rateChange", "curveRMS", "curveMax", "curveTo")}))
     return 0
