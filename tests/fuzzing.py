@@ -270,7 +270,8 @@ def mutations() -> list[Mutation]:
                       ("cAlpha", ["-1", "1e300"]), ("fCompression", ["0", "2"]),
                       ("maxSubCycleCo", ["0", "-1"]), ("maxSubCycles", ["0"]),
                       ("tolerance", ["0", "-1"]), ("nSpeciesCorr", ["0"]),
-                      ("nDriftCorr", ["-1"]), ("crankNicolson", ["-1", "2"])):
+                      ("nDriftCorr", ["-1"]), ("crankNicolson", ["-1", "2"]),
+                      ("timeScheme", ["RK4"]), ("nStages", ["3"])):
         for v in vals:
             add(f"f solver {key} {v}", FS, set_(FS, f"{F}/{key}", v), "error", key,
                 fast=(key in ("cAlpha", "fCompression") and v == vals[0]))
@@ -279,6 +280,12 @@ def mutations() -> list[Mutation]:
     add("f solver MULESCorr maybe", FS, set_(FS, f"{F}/MULESCorr", "maybe"), "error",
         "MULESCorr")
     add("f solver MULESCorr yes", FS, set_(FS, f"{F}/MULESCorr", "yes"), "valid", fast=True)
+    # the explicit transport's SSPRK(s,2)
+    add("f solver timeScheme SSPRK2", FS, set_(FS, f"{F}/timeScheme", "SSPRK2"), "valid")
+    add("f solver SSPRK2 nStages 1", FS,
+        set_(FS, f"{F}/timeScheme", "SSPRK2; nStages 1"), "error", "nStages")
+    add("f solver SSPRK2 with MULESCorr", FS,
+        set_(FS, f"{F}/timeScheme", "SSPRK2; MULESCorr yes"), "error", "timeScheme")
     for sub, key in (("solver PCG;", "solver"), ("relTol 0.1;", "relTol"),
                      ("tolerance 1e-3;", "tolerance")):
         add(f"f solver semiImplicitSolver {sub}", FS,

@@ -4,6 +4,7 @@ committed results."""
 from __future__ import annotations
 
 import csv
+import json
 
 import pytest
 
@@ -40,8 +41,15 @@ def test_summary_keys_and_values(monkeypatch, tmp_path):
 
 def test_summary_from_the_studies():
     s = R.summary(_wedge(), _scaling(1.0), {"wedge": False, "scaling": False})
-    rows = list(csv.DictReader(open(R.FROZEN_CSV)))
-    assert s["frozenSpeedup"] == min(float(r["speedup"]) for r in rows)
+    # the frozen flow: per setting the fastest larger-step run within the
+    # stated tolerance (frozenAnswer.json), the smallest over the settings
+    answer = json.loads(R.FROZEN_CSV.with_name("frozenAnswer.json").read_text())
+    bests = [a["best"] for a in answer["settings"].values()]
+    assert s["frozenSpeedup"] == min(b["speedup"] for b in bests)
+    for a in answer["settings"].values():
+        assert a["best"]["added"] <= a["tolerance"]
+        assert a["best"]["speedup"] == max(v["speedup"] for v in a["variants"].values()
+                                           if v["added"] <= a["tolerance"])
     assert s["wedgeStepsOver3D"] > 1
     # the largest Courant number without sub-cycling at which every run of
     # the stability map is bounded and conservative: the semi-implicit
@@ -76,3 +84,21 @@ def test_cells_exponent_from_the_solver_study(monkeypatch, tmp_path):
     path.write_text(json.dumps({"rows": rows[:6]}))
     s = R.summary(_wedge(0.1), _scaling(1.3), {"wedge": False, "scaling": False})
     assert s["cellsExponent"] == pytest.approx(1.3, abs=1e-9)
+
+
+def test_frozen_speedup_falls_back_to_the_solved_step(monkeypatch, tmp_path):
+    """Without a run within the tolerance in every setting, frozenSpeedup is
+    the speed-up at the solved run's step (frozenSpeedup.csv), the smallest
+    over the settings."""
+    (tmp_path / "frozenSpeedup.csv").write_text(
+        "setting,solve_s,frozen_s,speedup\na,2,1,2.0\nb,3,1,3.0\n")
+    (tmp_path / "frozenAnswer.json").write_text(json.dumps({"settings": {
+        "a": {"best": {"variant": "x", "speedup": 12.0}}, "b": {}}}))
+    monkeypatch.setattr(R, "FROZEN_CSV", tmp_path / "frozenSpeedup.csv")
+    v, src = R._frozen_speedup()
+    assert v == 2.0 and "solved run's step" in src
+    (tmp_path / "frozenAnswer.json").write_text(json.dumps({"settings": {
+        "a": {"best": {"variant": "x", "speedup": 12.0}},
+        "b": {"best": {"variant": "y", "speedup": 11.0}}}}))
+    v, src = R._frozen_speedup()
+    assert v == 11.0 and "within the tolerance" in src

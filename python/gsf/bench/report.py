@@ -209,15 +209,33 @@ SOLVERS_JSON = PROJECT / "bench" / "solvers.json"
 
 
 def _frozen_speedup() -> tuple[float | None, str]:
-    """The smallest speed-up of the frozen flow over solving it, over the
-    settings of validation/bulkFlow (gsf frozenspeedup)."""
+    """The speed-up of the frozen flow over solving it on the scene of
+    validation/bulkFlow (gsf frozenspeedup): per setting the fastest frozen
+    run whose answer is within the stated tolerance (frozenAnswer.json),
+    the smallest of these over the settings; without frozenAnswer.json, or
+    when a setting has none within it, the frozen run at the solved run's
+    step (frozenSpeedup.csv)."""
     if not FROZEN_CSV.is_file():
         return None, "validation/bulkFlow/frozenSpeedup.csv missing"
     rows = list(csv.DictReader(open(FROZEN_CSV)))
-    v = min(float(r["speedup"]) for r in rows)
-    return v, ("validation/bulkFlow/frozenSpeedup.csv (gsf frozenspeedup), the smallest "
-               "over its settings: " + ", ".join(f"{r['setting']} {float(r['speedup']):.2f}"
-                                                 for r in rows))
+    at_dt = {r["setting"]: float(r["speedup"]) for r in rows}
+    answer = FROZEN_CSV.with_name("frozenAnswer.json")
+    best = {}
+    if answer.is_file():
+        for name, a in json.loads(answer.read_text())["settings"].items():
+            if "best" in a:
+                best[name] = a["best"]
+    if best and set(best) == set(at_dt):
+        v = min(b["speedup"] for b in best.values())
+        return v, ("validation/bulkFlow/frozenAnswer.json (gsf frozenspeedup), the smallest "
+                   "over its settings of the fastest frozen run within the tolerance (a tenth "
+                   "of the solved run's mesh error added to the frozen run's difference at the "
+                   "solved step): " + ", ".join(
+                       f"{n} {b['speedup']:.2f} ({b['variant']})" for n, b in best.items()))
+    v = min(at_dt.values())
+    return v, ("validation/bulkFlow/frozenSpeedup.csv (gsf frozenspeedup), at the solved "
+               "run's step, the smallest over its settings: "
+               + ", ".join(f"{n} {x:.2f}" for n, x in at_dt.items()))
 
 
 def _wedge_steps() -> tuple[float | None, str]:

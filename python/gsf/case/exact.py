@@ -385,6 +385,33 @@ percolationCoeffs {{ coarse coarse; K {{ fines 2e-2; coarse 0; }} }}"""
     return case
 
 
+# -- 6. stirred blob: the transport's time integration ------------------------
+
+def stirred_blob_case(root: Path, n: int, co: float, time_scheme: str = "Euler",
+                      n_stages: int | None = None, turnovers: float = 0.5) -> Case:
+    """The long run's blob of fines in the cellular flow, advection only (no
+    drift: the species Courant number is the bulk flow's), for a fraction of
+    a turnover L/U at a fixed step of Courant number co; the species'
+    timeScheme (and nStages) in fvSolution.  Its time-step error: against
+    the same case at a small step."""
+    p = MMS
+    case = long_case(root, 1, n)
+    end = turnovers * p["L"] / p["U"]
+    steps = max(1, round(end / (co * p["L"] / n / p["U"])))
+    setup_system(case, end, end / steps, frozen=False, f_scheme=SCHEME,
+                 write_interval=end, drift_scheme=TVD_DRIFT)
+    gp = case.root / "constant" / "granularProperties"
+    gp.write_text(re.sub(r"segregationFlux\n\{.*?\n\}", "segregationFlux\n{\nmodel none;\n}",
+                         gp.read_text(), flags=re.S))
+    extra = f"timeScheme {time_scheme};" + (f" nStages {n_stages};" if n_stages else "")
+    fs = case.root / "system" / "fvSolution"
+    t = fs.read_text()
+    if "nDriftLimiterIter 30;" not in t:
+        raise KeyError(f"{fs}: no nDriftLimiterIter entry")
+    fs.write_text(t.replace("nDriftLimiterIter 30;", f"nDriftLimiterIter 30;\n        {extra}", 1))
+    return case
+
+
 _SPECIES = re.compile(r"Species (\w+): mass = (\S+)\s+min = (\S+)\s+max = (\S+)")
 _SOLIDS = re.compile(r"Solids: max f = (\S+)")
 

@@ -99,6 +99,7 @@ Foam::granularSpeciesTransport::controls::controls
     maxSubCycleCo(1),
     maxSubCycles(100),
     semiImplicit(false),
+    nStages(1),
     crankNicolson(0),
     nSpeciesCorr(1),
     nDriftCorr(3),
@@ -119,6 +120,40 @@ Foam::granularSpeciesTransport::controls::controls
     nSpeciesCorr = dict.getOrDefault<label>("nSpeciesCorr", nSpeciesCorr);
     crankNicolson =
         dict.getOrDefault<scalar>("crankNicolson", crankNicolson);
+    {
+        const word scheme(dict.getOrDefault<word>("timeScheme", "Euler"));
+        if (scheme != "Euler" && scheme != "SSPRK2")
+        {
+            badControl(dict, "timeScheme", "Euler or SSPRK2", scheme);
+        }
+        if (scheme == "SSPRK2")
+        {
+            nStages = dict.getOrDefault<label>("nStages", 2);
+            if (nStages < 2 || nStages > 20)
+            {
+                badControl(dict, "nStages", "in [2, 20] with SSPRK2", nStages);
+            }
+            if (semiImplicit)
+            {
+                badControl
+                (
+                    dict,
+                    "timeScheme",
+                    "Euler with MULESCorr yes (the semi-implicit"
+                    " transport's time treatment is crankNicolson)",
+                    scheme
+                );
+            }
+        }
+        else if (dict.found("nStages"))
+        {
+            badControl
+            (
+                dict, "nStages", "given with timeScheme SSPRK2 only",
+                dict.get<label>("nStages")
+            );
+        }
+    }
     maxSubCycles = dict.getOrDefault<label>("maxSubCycles", maxSubCycles);
 
     // Semi-implicit: bounded at any step, sub-cycled only on request

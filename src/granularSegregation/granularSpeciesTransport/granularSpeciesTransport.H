@@ -202,6 +202,19 @@ public:
         //- maxSubCycleCo is given
         bool semiImplicit;
 
+        //- Explicit transport: stages of the strong-stability-preserving
+        //- second-order Runge-Kutta scheme SSPRK(s,2) (timeScheme SSPRK2,
+        //- nStages s >= 2; Shu and Osher 1988, Spiteri and Ruuth 2002):
+        //- s explicit steps of h = dt/(s - 1) from f^n to f_s, then
+        //- f^n+1 = f^n/s + (s - 1) f_s/s.  Each stage is the bounded
+        //- explicit step at its Courant number Co/(s - 1), so the step is
+        //- bounded up to Co = s - 1 (the SSP coefficient) at s/(s - 1)
+        //- stages per unit Courant number; the applied flux is the mean of
+        //- the stages' fluxes: conservative.  Second order in time for the
+        //- advection and the drift (the implicit diffusion stays first
+        //- order).  1: Euler (timeScheme Euler, the default)
+        label nStages;
+
         //- Semi-implicit: off-centring of the high-order corrections'
         //- face values, as OpenFOAM's CrankNicolson ddt scheme (1: centred,
         //- second order in time; 0: backward Euler, interFoam's MULESCorr)
@@ -333,6 +346,11 @@ private:
 
             //- Drift and diffusion stage over deltaT
             void driftAndDiffuse(const scalar deltaT);
+
+            //- One species step from the current fields: advect and
+            //- driftAndDiffuse (Euler), or the stages of SSPRK(s,2) and
+            //- their combination
+            void step(const scalar deltaT);
 
 
         // Time step (granularSpeciesTransportSolve.C)

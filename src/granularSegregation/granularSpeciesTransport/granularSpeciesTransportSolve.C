@@ -63,8 +63,12 @@ Foam::label Foam::granularSpeciesTransport::nSubCycles
     }
     Co = 0.5*returnReduce(Co, maxOp<scalar>())*deltaT;
 
+    // SSPRK(s,2) is bounded up to s - 1 times the explicit step's limit
+    const scalar CoLimit =
+        controls_.maxSubCycleCo*max(label(1), controls_.nStages - 1);
+
     // Compared as a scalar: a diverging step would overflow a label
-    const scalar n = std::ceil(Co/controls_.maxSubCycleCo - 1e-12);
+    const scalar n = std::ceil(Co/CoLimit - 1e-12);
 
     if (!(n <= controls_.maxSubCycles))
     {
@@ -75,7 +79,8 @@ Foam::label Foam::granularSpeciesTransport::nSubCycles
             << controls_.maxSubCycles << " (system/fvSolution, solver"
             << " dictionary of " << mixture_.fi(0).name() << "): the time"
             << " step is far above the species transport's limit.  Use"
-            << " adjustTimeStep yes with maxSpeciesCo <= 1, a smaller"
+            << " adjustTimeStep yes with maxSpeciesCo <= " << CoLimit
+            << " (the transport's limit), a smaller"
             << " deltaT, or raise maxSubCycles.  Nothing was written for"
             << " this time." << nl << exit(FatalError);
     }
@@ -96,7 +101,9 @@ void Foam::granularSpeciesTransport::subCycle
     if (!subCycleWarned_)
     {
         WarningInFunction
-            << "Species Courant number above maxSubCycleCo at time "
+            << "Species Courant number above maxSubCycleCo"
+            << (controls_.nStages > 1 ? " times (nStages - 1)" : "")
+            << " at time "
             << mesh_.time().timeName() << ": the species transport is"
             << " sub-cycled (" << nSub << " sub-steps); reduce maxCo /"
             << " deltaT for accuracy" << endl;
@@ -123,8 +130,7 @@ void Foam::granularSpeciesTransport::subCycle
             sumPhiMax_ = sumPhi;
         }
 
-        advect(dtSub);
-        driftAndDiffuse(dtSub);
+        step(dtSub);
 
         forAll(fs, i)
         {
@@ -145,6 +151,72 @@ void Foam::granularSpeciesTransport::subCycle
         alphaPhis_[i] = sumPhis[i]/scalar(nSub);
         fs[i].oldTime().primitiveFieldRef() = old0[i];
     }
+}
+
+
+void Foam::granularSpeciesTransport::step(const scalar deltaT)
+{
+    const label s = controls_.nStages;
+
+    if (s == 1)
+    {
+        advect(deltaT);
+        driftAndDiffuse(deltaT);
+        return;
+    }
+
+    // SSPRK(s,2): s explicit steps of h from f^n, each from the last
+    PtrList<volScalarField>& fs = mixture_.fs();
+    PtrList<scalarField> f0(fs.size());
+    PtrList<surfaceScalarField> Fsum(fs.size());
+    forAll(fs, i)
+    {
+        f0.set(i, new scalarField(fs[i].primitiveField()));
+    }
+
+    // The bulk part of the Courant sums: each stage adds its drift to it,
+    // and the largest stage's is kept
+    const scalarField sumPhiMax0(sumPhiMax_);
+    scalarField sumPhiMaxStages(sumPhiMax0);
+
+    const scalar h = deltaT/(s - 1);
+    for (label k = 0; k < s; ++k)
+    {
+        sumPhiMax_ = sumPhiMax0;
+
+        advect(h);
+        driftAndDiffuse(h);
+
+        forAll(fs, i)
+        {
+            if (k == 0)
+            {
+                Fsum.set(i, new surfaceScalarField(alphaPhis_[i]));
+            }
+            else
+            {
+                Fsum[i] += alphaPhis_[i];
+            }
+        }
+        sumPhiMaxStages = max(sumPhiMaxStages, sumPhiMax_);
+    }
+
+    // f^n+1 = f^n/s + (s - 1) f_s/s: a convex combination of two bounded
+    // states, equal to f^n - dt div(mean of the stage fluxes) to round-off
+    const scalar w = scalar(s - 1)/s;
+    forAll(fs, i)
+    {
+        scalarField& fI = fs[i].primitiveFieldRef();
+        fI = (1 - w)*f0[i] + w*fI;
+        fs[i].correctBoundaryConditions();
+        fs[i].oldTime().primitiveFieldRef() = f0[i];
+        alphaPhis_[i] = Fsum[i]/scalar(s);
+    }
+    // The Courant sums of the largest stage (the step's Courant number is
+    // s - 1 times each stage's)
+    sumPhiMax_ = sumPhiMaxStages;
+    mixture_.correctDensity();
+    correctAir();
 }
 
 
@@ -191,8 +263,7 @@ void Foam::granularSpeciesTransport::solve()
 
     if (nSub == 1)
     {
-        advect(deltaT);
-        driftAndDiffuse(deltaT);
+        step(deltaT);
     }
     else
     {
