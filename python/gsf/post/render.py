@@ -20,6 +20,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import time
 from pathlib import Path
 
 from gsf.case.foamcase import PROJECT, Case, foam_env
@@ -185,8 +186,11 @@ def render(case_dir: Path, fields: list[str], times: list[str], out: Path,
         env = dict(foam_env())
         env.pop("PYTHONPATH", None)          # ParaView's own python
         # a fresh virtual X server now and then fails to open its window
-        # (vtkXOpenGLRenderWindow aborts): try again
+        # (vtkXOpenGLRenderWindow aborts; three attempts in a row did on a
+        # machine whose two cores were both busy): try again after a pause
         for attempt in range(3):
+            if attempt:
+                time.sleep(5.0 * attempt)
             proc = subprocess.run(cmd, capture_output=True, text=True, env=env,
                                   timeout=1800)
             lines = [l for l in proc.stdout.splitlines() if l.startswith("[")]
