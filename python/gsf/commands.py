@@ -46,6 +46,7 @@ COMMANDS: dict[str, str] = {
     "silo": "gsf.studies.silo",
     "siloaxi": "gsf.studies.siloaxi",
     "wedge3d": "gsf.studies.wedge3d",
+    "costofanswer": "gsf.studies.costofanswer",
     # calibration
     "demcalibrate": "gsf.demcalibrate.__main__",
     # benchmark
