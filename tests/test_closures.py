@@ -109,3 +109,55 @@ def test_shared_fields_change_no_result(case_dir):
     written = [p for p in r["same"] + r["differ"] if p.split("/")[0] != "0"]
     assert any(p.endswith("f.fines") for p in written), written
     assert r["differ"] == [] and r["onlyA"] == [] and r["onlyB"] == [], r
+
+
+def test_species_gradient_cache_changes_no_result(case_dir):
+    """fvSolution's "grad\\(f\\..*\\)" (the gradient of each species
+    fraction, computed by the drift's limitedCubic limiter after the bulk
+    advection and reused by the non-orthogonal correction of eq. (4a)'s
+    diffusion) is held by the cache, and is bitwise the same as computing it afresh:
+    the paper's closures on the short hopper's wedge (its graded cone has
+    non-orthogonal faces), 60 steps with and without the entry."""
+    import re
+    import shutil
+
+    from gsf.bench.cases import granular_case
+    from gsf.case.foamcase import Case
+    from gsf.tools.compare import compare
+
+    cached = granular_case(case_dir / "cached", 0.0025, 60)
+    fresh = case_dir / "fresh"
+    shutil.copytree(cached.root, fresh)
+    fvs = fresh / "system" / "fvSolution"
+    text = fvs.read_text()
+    assert "grad\\(f\\." in text
+    fvs.write_text("".join(line for line in text.splitlines(keepends=True)
+                           if "grad\\(f\\." not in line))
+    for root in (cached.root, fresh):
+        cd = root / "system" / "controlDict"
+        text = re.sub(r"\nwriteInterval[^;]*;", "\nwriteInterval 30;",
+                      re.sub(r"\nwriteControl[^;]*;", "\nwriteControl timeStep;",
+                             cd.read_text()))
+        # the registry's cached gradient, written where it exists
+        cd.write_text(text + """
+functions
+{
+    cachedGradient
+    {
+        type writeObjects; libs ("libutilityFunctionObjects.so");
+        objects (grad(f.fines)); writeOption anyWrite;
+        writeControl timeStep; writeInterval 30;
+    }
+}
+""")
+    cached.run("granularSegregationFoam")
+    Case(fresh).run("granularSegregationFoam")
+    # held in the registry with the entry, not without it
+    assert (cached.root / "0.006" / "grad(f.fines)").is_file()
+    assert not (fresh / "0.006" / "grad(f.fines)").exists()
+    (cached.root / "0.003" / "grad(f.fines)").unlink()
+    (cached.root / "0.006" / "grad(f.fines)").unlink()
+    r = compare(cached.root, fresh, results=True)
+    written = [p for p in r["same"] + r["differ"] if p.split("/")[0] != "0"]
+    assert any(p.endswith("f.fines") for p in written), written
+    assert r["differ"] == [] and r["onlyA"] == [] and r["onlyB"] == [], r
