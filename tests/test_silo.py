@@ -68,3 +68,53 @@ def test_sandglass_mapped_start(case_dir):
     # is below 0.05 Q in every sweep (rates.png)
     assert q[0, 1] > 0.25 * row["Q"]
     assert row["massBalance"] < 1e-9
+
+
+def test_sandglass_converged_setting(case_dir):
+    """The setting the summary's sweep uses (the consistent pressure
+    correction, `faceViscosity harmonic`, maxDeltaT 1e-3, one outer
+    corrector), largest orifice, 32 and 64 cells: Q 1.657 and 1.676
+    (validation/silo/report.md, "The reference's time step"), 3.8 % and
+    2.7 % below the reference.  Bounds: within 5 % of the reference, the
+    two meshes within 2 % of each other (measured 1.1 %), a steady
+    plateau, conservation and bounds."""
+    rates = {}
+    for n in (32, 64):
+        s = S.Sandglass(W=W, n=n, max_delta_t=1e-3, face_viscosity="harmonic",
+                        extra_solution={"n_outer": 1, "consistent": True})
+        case = S.build(case_dir / f"n{n}", s)
+        case.run("granularSegregationFoam", timeout=600)
+        d = case.read_table("postProcessing/discharge/0/granularDischarge.dat")
+        Q, tk, vk = S.rate(d["time"], d["mass.grains"] / S.depth(case))
+        q = -np.diff(vk) / S.SAMPLE
+        print(f"{n} cells: Q {Q:.4f} against {QREF} ({100 * (Q / QREF - 1):+.2f} %)")
+        assert abs(d["time"][-1] - S.T_END) < 1e-9
+        assert abs(Q / QREF - 1) < 0.05
+        late = q[tk[1:] > 3.0]
+        assert late.max() - late.min() < 0.01 * Q
+        assert np.abs(d["balanceError"]).max() < 1e-9 * d["mass.grains"][0]
+        f = case.read_field("f.grains")
+        assert f.min() > -1e-12 and f.max() < 1 + 1e-4
+        rates[n] = Q
+    assert abs(rates[64] / rates[32] - 1) < 0.02, rates
+
+
+def test_sandglassref_compares_by_orifice():
+    """gsf sandglassref pairs each reference orifice with Basilisk's runs
+    at 128 cells per time step and with the sweep's finest mesh, whatever
+    the rounding of W in the CSVs."""
+    from gsf.post import sandglassref as R
+
+    basilisk = [{"W": 0.157, "cells": 128, "DT": 0.01, "Q": 0.30},
+                {"W": 0.157, "cells": 128, "DT": 0.005, "Q": 0.26},
+                {"W": 0.157, "cells": 64, "DT": 0.01, "Q": 0.9},
+                {"W": 0.547625, "cells": 128, "DT": 0.01, "Q": 1.72}]
+    sweep = [{"W": 0.157, "n": 64, "Q": 0.2634}, {"W": 0.157, "n": 128, "Q": 0.2626},
+             {"W": 0.547625, "n": 128, "Q": 1.6848}]
+    rows = {r["W"]: r for r in R.compare(basilisk, sweep)}
+    r = rows[0.157]
+    assert r["Q128"] == 0.2626 and r["Q64"] == 0.2634
+    assert abs(r["fineOverBasilisk_dt0.005"] - (0.2626 / 0.26 - 1)) < 1e-12
+    assert abs(r["fineOverRef"] - (0.2626 / 0.297743 - 1)) < 1e-12
+    assert np.isnan(rows[0.547625]["basilisk128_dt0.005"])
+    assert np.isnan(rows[0.31325]["Q128"])

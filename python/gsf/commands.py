@@ -25,6 +25,7 @@ COMMANDS: dict[str, str] = {
     "paper2002": "gsf.post.paper2002",
     "drumreport": "gsf.post.drumreport",
     "heapreport": "gsf.post.heapreport",
+    "sandglassref": "gsf.post.sandglassref",
     "render": "gsf.post.render",
     # studies
     "verification": "gsf.studies.verification",

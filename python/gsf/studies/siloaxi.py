@@ -32,7 +32,7 @@ Usage:
     gsf siloaxi OUT [--work DIR] [--diameters 0.0105 0.015 0.021 0.03 0.042]
         [--meshes 0.0025:4 0.0025:8] [--check 0.00125:8@0.021]
         [--fills 0.0315 0.126] [--fill-diameter 0.021] [--jobs 2]
-        [--summary validation/silo/summary.json] [--reuse]
+        [--summary validation/silo/summary.json [--summary-key KEY]] [--reuse]
 """
 from __future__ import annotations
 
@@ -245,6 +245,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--summary", type=Path, default=None,
                     help="issue 12's summary.json to merge the keys into "
                          "(default OUT/summary.json)")
+    ap.add_argument("--summary-key", default="",
+                    help="merge only the mesh change of each diameter between "
+                         "the two finest meshes, {D: change}, under this key of "
+                         "--summary (a side study, e.g. at another time step; "
+                         "the main keys are left alone)")
     ap.add_argument("--reuse", action="store_true",
                     help="analyse complete runs found in the work folder again")
     a = ap.parse_args(argv)
@@ -271,14 +276,19 @@ def main(argv: list[str] | None = None) -> int:
     (a.out / "axisymmetric.json").write_text(json.dumps(res, indent=2) + "\n")
     summ = a.summary or a.out / "summary.json"
     fine = f"{meshes[-1][0]:g}:{meshes[-1][1]:g}"
-    merge_summary(summ, {
-        "axisymmetricExponent": res["exponent"].get(fine),
-        "axisymmetricDiameters": res["diameters"].get(fine),
-        "beverlooExponent": res["exponentBeverloo"].get(fine),
-        "meshChangeMaxHopper": res["meshChangeMax"],
-        "fillHeightChange": res.get("fillHeightChange"),
-        "beverlooRatio": res["beverlooRatio"],
-    })
+    if a.summary_key:
+        s = json.loads(summ.read_text()) if summ.exists() else {}
+        s[a.summary_key] = res.get("meshChange", {})
+        summ.write_text(json.dumps(s, indent=2) + "\n")
+    else:
+        merge_summary(summ, {
+            "axisymmetricExponent": res["exponent"].get(fine),
+            "axisymmetricDiameters": res["diameters"].get(fine),
+            "beverlooExponent": res["exponentBeverloo"].get(fine),
+            "meshChangeMaxHopper": res["meshChangeMax"],
+            "fillHeightChange": res.get("fillHeightChange"),
+            "beverlooRatio": res["beverlooRatio"],
+        })
     for r in rows:
         print(f"{r['name']}: W {r['W']:.5f} kg/s ({r['W_first']:.5f} / {r['W_second']:.5f}), "
               f"Beverloo x {r['ratio']:.3f}, {r['cells']} cells, {r['wall_s']:.0f} s, "
