@@ -75,6 +75,29 @@ def test_fluxes_sum_to_zero(case_dir, model, mix):
     assert r["fluxSumMax"] < 1e-13, r
 
 
+def _copy_without_cache_entry(root, fresh, marker: str) -> None:
+    """A copy of the case at `root` in `fresh` whose fvSolution has no line
+    containing `marker` (a cache entry); the entry must be there."""
+    import shutil
+
+    shutil.copytree(root, fresh)
+    fvs = fresh / "system" / "fvSolution"
+    text = fvs.read_text()
+    assert marker in text
+    fvs.write_text("".join(line for line in text.splitlines(keepends=True)
+                           if marker not in line))
+
+
+def _every_30_steps(root) -> str:
+    """The case's controlDict text with a write every 30 steps."""
+    import re
+
+    cd = root / "system" / "controlDict"
+    return re.sub(r"\nwriteInterval[^;]*;", "\nwriteInterval 30;",
+                  re.sub(r"\nwriteControl[^;]*;", "\nwriteControl timeStep;",
+                         cd.read_text()))
+
+
 def test_shared_fields_change_no_result(case_dir):
     """segregationFluxFields (the shares, face solids and shear rate once per
     state, and the cached gradient of each share, fvSolution's
@@ -83,25 +106,17 @@ def test_shared_fields_change_no_result(case_dir):
     orthogonal cells, so that the diffusion's correction reuses the face
     shares' gradients), 60 steps with and without the gradient cache."""
     import re
-    import shutil
 
     from gsf.bench.closures import closure_case
     from gsf.tools.compare import compare
 
     cached = closure_case(case_dir, "shearRate", 0.005)(60)
     fresh = case_dir / "fresh"
-    shutil.copytree(cached.root, fresh)
+    _copy_without_cache_entry(cached.root, fresh, "grad\\(share")
     fvs = fresh / "system" / "fvSolution"
-    text = fvs.read_text()
-    assert "grad\\(share" in text
-    fvs.write_text("".join(line for line in text.splitlines(keepends=True)
-                           if "grad\\(share" not in line))
     assert "share" not in re.sub(r"//[^\n]*", "", fvs.read_text())
     for root in (cached.root, fresh):
-        cd = root / "system" / "controlDict"
-        cd.write_text(re.sub(r"\nwriteInterval[^;]*;", "\nwriteInterval 30;",
-                             re.sub(r"\nwriteControl[^;]*;", "\nwriteControl timeStep;",
-                                    cd.read_text())))
+        (root / "system" / "controlDict").write_text(_every_30_steps(root))
     cached.run("granularSegregationFoam")
     from gsf.case.foamcase import Case
     Case(fresh).run("granularSegregationFoam")
@@ -118,28 +133,16 @@ def test_species_gradient_cache_changes_no_result(case_dir):
     diffusion) is held by the cache, and is bitwise the same as computing it afresh:
     the paper's closures on the short hopper's wedge (its graded cone has
     non-orthogonal faces), 60 steps with and without the entry."""
-    import re
-    import shutil
-
     from gsf.bench.cases import granular_case
     from gsf.case.foamcase import Case
     from gsf.tools.compare import compare
 
     cached = granular_case(case_dir / "cached", 0.0025, 60)
     fresh = case_dir / "fresh"
-    shutil.copytree(cached.root, fresh)
-    fvs = fresh / "system" / "fvSolution"
-    text = fvs.read_text()
-    assert "grad\\(f\\." in text
-    fvs.write_text("".join(line for line in text.splitlines(keepends=True)
-                           if "grad\\(f\\." not in line))
+    _copy_without_cache_entry(cached.root, fresh, "grad\\(f\\.")
     for root in (cached.root, fresh):
-        cd = root / "system" / "controlDict"
-        text = re.sub(r"\nwriteInterval[^;]*;", "\nwriteInterval 30;",
-                      re.sub(r"\nwriteControl[^;]*;", "\nwriteControl timeStep;",
-                             cd.read_text()))
         # the registry's cached gradient, written where it exists
-        cd.write_text(text + """
+        (root / "system" / "controlDict").write_text(_every_30_steps(root) + """
 functions
 {
     cachedGradient
