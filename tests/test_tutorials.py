@@ -161,18 +161,24 @@ def test_rotating_drum_radial_segregation(case_dir):
 
 
 def test_rotating_drum_mu_i_rolling(case_dir):
-    """rotatingDrum -muI -shearRate at 12 cells per quarter wall: the flow
-    solved with mu(I) and the turning wall is a rolling regime (the surface
-    at the angle of a dense flow, between tan^-1 mu_s = 20.9 and
-    tan^-1 mu_2 = 32.7 degrees, measured 23-30 at 24 cells), the shear-rate
+    """rotatingDrum -muI -shearRate on a coarse layer-aligned mesh (12
+    cells per quarter wall, 0.8 mm across the band; 978 cells): the flow
+    solved with mu(I) and the turning wall is a rolling regime, the surface
+    at the angle of a dense flow (between tan^-1 mu_s = 20.9 and tan^-1
+    mu_2 = 32.7 degrees; measured 25.4, as at 0.2-0.4 mm across), the bed
+    below the layer turning rigidly (within 10 %: measured 4.7 %; 24-28 %
+    with the laplacian-only stress), its pressure positive (p <= 0 in less
+    than 1 % of its volume: 40 % without the consistent correction on finer
+    meshes), a layer of 8-20 mm at the centre (13 mm); the shear-rate
     closures put the fines in the core, and the solids mass and bounds are
     kept."""
     import re
     import numpy as np
     from gsf.case.foamcase import Case
+    from gsf.post.drumflow import flow_metrics
     from gsf.studies.segregation import surface_angle
     case = run_tutorial("rotatingDrum", case_dir / "muI", "-cells", "12", "-muI",
-                        "-shearRate")
+                        "-shearRate", "-bandCell", "8e-4")
     log = (case / "log.granularSegregationFoam").read_text()
     for s in ("fines", "coarse"):
         m = [float(v) for v in re.findall(rf"Species {s}: mass = (\S+)", log)]
@@ -182,7 +188,15 @@ def test_rotating_drum_mu_i_rolling(case_dir):
     c = Case(case)
     angles = [surface_angle(c, t) for t in c.times()[2:]]
     print("angles", np.round(angles, 1))
-    assert 18 < min(angles) and max(angles) < 36, angles
+    assert 20.9 < min(angles) and max(angles) < 32.7, angles
+    C, V = c.cell_centres(), c.cell_volumes()
+    t = c.times()[-1]
+    f = c.read_field("f.fines", t) + c.read_field("f.coarse", t)
+    m = flow_metrics(C, V, f, c.read_field("U", t), c.read_field("p", t), 1.0, 0.05)
+    print({k: v for k, v in m.items() if k != "profile"})
+    assert m["bedShareNonPositiveP"] < 0.01, m
+    assert m["deepRigidRMS"] < 0.1, m
+    assert 0.008 < m["layerDepth"] < 0.02, m
     r = _drum_report(case)
     print(r)
     assert r["inner"] > r["outer"] and r["rim"] < 0.47, r
@@ -387,3 +401,42 @@ def test_tumbler_layer_probe(case_dir):
         == pytest.approx(0.021)
     end = dictedit.get((prepared / "system" / "controlDict").read_text(), "endTime")
     assert float(end) == pytest.approx(4 * np.pi, rel=1e-6)
+
+
+def test_drum_flow_metrics_on_a_known_rolling_flow():
+    """gsf drumflow's measures on a constructed flow: a half-filled drum
+    (R 5 cm) at 25 degrees turning rigidly at 1 rad/s, with a layer in
+    which the velocity along the surface is omega d - U0 (1 - d/delta)
+    (U0 0.1 m/s, delta 10 mm, so it turns uphill at d = U0/(omega +
+    U0/delta) = 9.09 mm) and p <= 0 in a known part of the bed: the angle,
+    the layer depth, the surface speed, the rigid deep bed and the
+    non-positive share are recovered."""
+    import numpy as np
+    from gsf.post.drumflow import flow_metrics
+    R, omega, U0, delta, a = 0.05, 1.0, 0.1, 0.01, np.radians(25)
+    h = 5e-4
+    g = np.arange(-R + h / 2, R, h)
+    X, Y = np.meshgrid(g, g)
+    inside = np.hypot(X, Y) < R
+    x, y = X[inside], Y[inside]
+    C = np.stack([x, y, np.zeros_like(x)], 1)
+    V = np.full(len(x), h * h * 1e-3)
+    tang = np.array([np.cos(a), np.sin(a)])
+    nrm = np.array([-np.sin(a), np.cos(a)])
+    depth = -(np.stack([x, y], 1) @ nrm)
+    f = np.where(depth > 0, 0.55, 0.0)
+    U = omega * np.stack([-y, x, np.zeros_like(x)], 1)
+    layer = (depth > 0) & (depth < delta)
+    U[layer, :2] -= np.outer(U0 * (1 - depth[layer] / delta), tang)
+    p = np.where(depth > 0, 1000 * depth, 0.0)
+    neg = (depth > 0) & (x > 0.02)
+    p[neg] = -1.0
+    m = flow_metrics(C, V, f, U, p, omega, R)
+    assert abs(m["angle"] - 25) < 0.3, m["angle"]
+    assert abs(m["layerDepth"] - U0 / (omega + U0 / delta)) < 5e-4, m["layerDepth"]
+    # the first bin below the surface is 0-2 mm: mean depth 1 mm
+    assert abs(m["surfaceSpeed"] - (U0 * (1 - 0.1) - omega * 0.001)) < 3e-3, m["surfaceSpeed"]
+    assert m["deepRigidRMS"] < 1e-9
+    share = V[neg].sum() / V[depth > 0].sum()
+    assert abs(m["bedShareNonPositiveP"] - share) < 1e-12
+    assert m["airSpeedMax"] <= omega * R * (1 + 1e-9)

@@ -24,6 +24,7 @@ COMMANDS: dict[str, str] = {
     "snapshots": "gsf.post.snapshots",
     "paper2002": "gsf.post.paper2002",
     "drumreport": "gsf.post.drumreport",
+    "drumflow": "gsf.post.drumflow",
     "heapreport": "gsf.post.heapreport",
     "sandglassref": "gsf.post.sandglassref",
     "render": "gsf.post.render",
