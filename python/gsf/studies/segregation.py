@@ -171,12 +171,21 @@ def surface_angle(case: Case, t: str) -> float:
     return float(np.degrees(np.arctan(np.polyfit(xs, ys, 1)[0])))
 
 
+#: the tumbler's mesh: the layer-aligned one that -muI needs (on the plain
+#: O-grid the air over the slanted surface drags it below tan^-1 mu_s),
+#: turned to the solved surface (25 degrees) with the band around its
+#: 12.5 mm layer (validation/segregation/report.md, "The mu(I) drum flow")
+TUMBLER_MESH = "-bandCell 4e-4 -angle 25 -band -0.019 0.004"
+
+
 def tumbler(work: Path) -> dict:
-    """rotatingDrum -muI (flow solved, wall turning at 1 rad/s) with the
-    default closure and with -shearRate: ring profiles, index, angle."""
+    """rotatingDrum -muI (flow solved, wall turning at 1 rad/s) on the
+    layer-aligned mesh with the default closure and with -shearRate: ring
+    profiles, index, angle."""
 
     results = {}
-    for name, opts in (("default", "-muI"), ("shearRate", "-muI -shearRate")):
+    for name, opts in (("default", f"-muI {TUMBLER_MESH}"),
+                       ("shearRate", f"-muI -shearRate {TUMBLER_MESH}")):
         case = work / f"tumbler_{name}"
         copy_inputs(DRUM, case)
         wall = run_allrun(case, opts)

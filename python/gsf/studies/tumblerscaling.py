@@ -43,7 +43,11 @@ mean over the last quarter minus that over the third.  Transient: the time
 `--band-cell H` runs on the layer-aligned mesh of the tutorial's
 `-bandCell H` (the O-grid turned to the surface, cells of H across the
 layer and its front; `--angle`, `--band` as the tutorial's): the set is
-then named e.g. prescribed48band100um.
+then named e.g. prescribed48band100um.  `--flow muI` needs it (the
+tutorial's -muI: on the plain O-grid the air over the slanted surface
+drags the layer below tan^-1 mu_s; validation/segregation/report.md, "The
+mu(I) drum flow"); the set muI24 of the summary is the plain O-grid with
+the earlier -muI numerics.
 
 Each flow and mesh is a set (muI24, prescribed24, prescribed48, ...):
 writes the key `tumblerScaling` of OUT/summary.json ({set: {run: ...}},
