@@ -41,15 +41,13 @@ def flow_metrics(C, V, f, U, p, omega: float, radius: float) -> dict:
     rotation for omega > 0."""
     import numpy as np
 
-    from gsf.post.drumreport import surface_crossings
+    from gsf.post.drumreport import surface_line
 
     x, y = C[:, 0], C[:, 1]
     r = np.hypot(x, y)
     fmax = f.max()
-    # the surface as gsf drumreport and the drum tests find it: in columns
-    # of cells about half a cell wide, the highest crossing of fmax/2
-    xs, ys = surface_crossings(C, f, 0.6 * np.sqrt(np.pi * radius ** 2 / len(C)))
-    slope, y0 = np.polyfit(xs, ys, 1)
+    # the surface as gsf drumreport and the drum tests find it
+    slope, y0 = surface_line(C, f, radius)
     ang = np.arctan(slope)
     tang = np.array([np.cos(ang), np.sin(ang)])
     nrm = np.array([-np.sin(ang), np.cos(ang)])

@@ -41,6 +41,17 @@ def surface_crossings(C, f, tol: float, columns=None) -> tuple[list, list]:
     return xs, ys
 
 
+def surface_line(C, f, radius: float) -> tuple[float, float]:
+    """The bed's free surface as a line y = slope x + y0 through the
+    crossings of surface_crossings in columns about half a cell wide (the
+    cell size from the drum's area, pi radius^2, over the cell count)."""
+    import numpy as np
+
+    xs, ys = surface_crossings(C, f, 0.6 * np.sqrt(np.pi * radius ** 2 / len(C)))
+    slope, y0 = np.polyfit(xs, ys, 1)
+    return float(slope), float(y0)
+
+
 def radial_report(case_dir: Path, out: Path, radius: float) -> list[str]:
     """Write the CSVs and the figure; returns summary lines."""
     import csv

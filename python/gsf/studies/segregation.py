@@ -32,7 +32,7 @@ import numpy as np
 from gsf.case import closures as C
 from gsf.case import dictedit
 from gsf.case.foamcase import PROJECT, Case, copy_inputs, run_allrun
-from gsf.post.drumreport import surface_crossings
+from gsf.post.drumreport import surface_line
 
 TUTORIAL = PROJECT / "tutorials" / "shortHopper6040"
 BINS = 20
@@ -165,10 +165,8 @@ def surface_angle(case: Case, t: str) -> float:
     C = case.cell_centres()
     f = sum(case.read_field(f"f.{k}", t) for k in ("fines", "coarse"))
     # a column of cells: within about half a cell of x0
-    radius = np.hypot(C[:, 0], C[:, 1]).max()
-    tol = 0.6 * np.sqrt(np.pi * radius ** 2 / len(C))
-    xs, ys = surface_crossings(C, f, tol)
-    return float(np.degrees(np.arctan(np.polyfit(xs, ys, 1)[0])))
+    slope, _ = surface_line(C, f, np.hypot(C[:, 0], C[:, 1]).max())
+    return float(np.degrees(np.arctan(slope)))
 
 
 #: the tumbler's mesh: the layer-aligned one that -muI needs (on the plain

@@ -74,7 +74,7 @@ import numpy as np
 from gsf.case import dictedit
 from gsf.case.foamcase import PROJECT, Case, copy_inputs, run_allrun
 from gsf.mesh.drum import ANGLE, BAND
-from gsf.post.drumreport import surface_crossings
+from gsf.post.drumreport import surface_line
 
 DRUM = PROJECT / "tutorials" / "rotatingDrum"
 CS, CD = 0.26, 0.042          # the closures' defaults (Schlick 2015; Fan 2014)
@@ -172,8 +172,7 @@ def layer(case: Case, t: str, C: np.ndarray) -> dict:
     # the free surface: a line fitted through the half-f crossings of the
     # columns |x| <= 3 cm
     tol = 0.6 * math.sqrt(math.pi * RADIUS ** 2 / len(C))
-    xs, ys = surface_crossings(C, f, tol)
-    slope, y0 = np.polyfit(xs, ys, 1)
+    slope, y0 = surface_line(C, f, RADIUS)
     beta = math.atan(slope)
     down = -np.array([math.cos(beta), math.sin(beta)])    # downhill (omega > 0)
     normal = np.array([-math.sin(beta), math.cos(beta)])  # out of the bed
