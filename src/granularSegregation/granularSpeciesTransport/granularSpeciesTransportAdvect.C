@@ -33,9 +33,8 @@ Description
 #include "fvm.H"
 #include "fvc.H"
 #include "MULES.H"
+#include "granularMULES.H"
 #include "upwind.H"
-#include "geometricOneField.H"
-#include "zeroField.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -162,17 +161,12 @@ void Foam::granularSpeciesTransport::advect(const scalar deltaT)
         {
             continue;
         }
-        MULES::limit
+        granularMULES::limit
         (
-            rDeltaT, geometricOneField(), fs[i], phi_, corrs[i],
-            zeroField(), zeroField(), fHi, fLo, true
+            rDeltaT, fs[i], phi_, corrs[i], fHi, fLo, true
         );
     }
-    MULES::limit
-    (
-        rDeltaT, geometricOneField(), air_, phi_, corrs[N],
-        zeroField(), zeroField(), airHi, airLo, true
-    );
+    granularMULES::limit(rDeltaT, air_, phi_, corrs[N], airHi, airLo, true);
 
     MULES::limitSum(corrs);
 
