@@ -26,7 +26,9 @@ Description
     controlDict (time step, end time, write controls and precision, Courant
     limits, tolerances), system/fvSolution (PIMPLE counts, the linear
     solvers' tolerances) and the function objects (each library loads and
-    each type exists: OpenFOAM itself only warns and runs without them).
+    each type exists: OpenFOAM itself only warns and runs without them) and
+    the gradient schemes of system/fvSchemes (OpenFOAM builds each at its
+    first use, inside a time step).
     Each bad value is a fatal error naming the file and the keyword.
 
 \*---------------------------------------------------------------------------*/
@@ -39,3 +41,4 @@ inputChecks::checkSolution
     wordList({"U", "p_rgh", "pcorr", "f\\..*"})
 );
 inputChecks::checkFunctionObjects(runTime);
+inputChecks::checkGradSchemes(mesh);

@@ -69,7 +69,7 @@ def fv_schemes(f_scheme: str = ADVECTION_SCHEME,
     (None: no entry, the solver's default limitedCubic 1)."""
     drift = f"    div(phiDrift,f) {drift_scheme};\n" if drift_scheme else ""
     return f"""ddtSchemes {{ default Euler; }}
-gradSchemes {{ default Gauss linear; }}
+gradSchemes {{ default fusedGauss linear; }}  // Gauss linear, fused loops
 divSchemes
 {{
     default         none;

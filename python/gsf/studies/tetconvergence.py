@@ -41,8 +41,11 @@ def quality(case: Case) -> dict[str, float]:
 
 def set_grad(case: Case, grad: str) -> None:
     fs = case.root / "system" / "fvSchemes"
-    fs.write_text(fs.read_text().replace("gradSchemes { default Gauss linear; }",
-                                         f"gradSchemes {{ default {grad}; }}"))
+    text, n = re.subn(r"gradSchemes \{ default [^;]*; \}",
+                      f"gradSchemes {{ default {grad}; }}", fs.read_text())
+    if n != 1:
+        raise RuntimeError(f"{fs}: no gradSchemes default entry to set")
+    fs.write_text(text)
 
 
 def stock_case(ours: Case, root: Path, n: int) -> Case:

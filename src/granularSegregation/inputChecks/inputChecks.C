@@ -30,6 +30,8 @@ License
 #include "IOstreams.H"
 #include "IFstream.H"
 #include "polyMesh.H"
+#include "fvMesh.H"
+#include "gradScheme.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -335,6 +337,26 @@ void Foam::inputChecks::checkSolution
             getOrDefault(sd, "maxIter", label(1000), 1, labelMax);
             getOrDefault(sd, "minIter", label(0), 0, labelMax);
         }
+    }
+}
+
+
+void Foam::inputChecks::checkGradSchemes(const fvMesh& mesh)
+{
+    const dictionary& gradDict = mesh.schemesDict().subDict("gradSchemes");
+
+    for (const entry& e : gradDict)
+    {
+        if (!e.isStream())
+        {
+            continue;
+        }
+        ITstream& is = const_cast<entry&>(e).stream();
+        is.rewind();
+        fv::gradScheme<scalar>::New(mesh, is);
+        is.rewind();
+        fv::gradScheme<vector>::New(mesh, is);
+        is.rewind();
     }
 }
 

@@ -28,7 +28,8 @@ Description
     \brief Checks of the input before the first time step: every bad value a
     clear fatal error naming the file and the keyword, unknown keywords a
     warning (fatal with strictKeywords), and the solver's controls
-    (controlDict, fvSolution) in the ranges where it runs.
+    (controlDict, fvSolution) in the ranges where it runs, and the gradient
+    schemes of fvSchemes (constructed once before the first step).
 
     - range, get, getOrDefault: a scalar within a documented range;
     - checkKeywords: the keywords of a dictionary against the valid ones
@@ -39,6 +40,8 @@ Description
       solvers' tolerances;
     - checkFunctionObjects: every enabled function object's library loads
       and its type exists (OpenFOAM only warns and runs without it);
+    - checkGradSchemes: every gradient scheme of fvSchemes constructs
+      (OpenFOAM builds a scheme at its first use, inside a time step);
     - checkFieldDimensions: a field file's dimensions.
 
 SourceFiles
@@ -59,6 +62,9 @@ SourceFiles
 
 namespace Foam
 {
+
+class fvMesh;
+
 namespace inputChecks
 {
 
@@ -172,6 +178,10 @@ void checkSolution
 
 //- controlDict's function objects: libraries load, types exist
 void checkFunctionObjects(const Time& runTime);
+
+//- fvSchemes' gradSchemes: every entry (default included) constructs as a
+//- scalar and a vector gradient scheme (unknown schemes, bad arguments)
+void checkGradSchemes(const fvMesh& mesh);
 
 //- After the function objects were started (the first runTime.run()):
 //- each enabled one was created.  OpenFOAM turns an error in a function

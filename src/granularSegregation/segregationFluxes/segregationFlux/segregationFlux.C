@@ -28,8 +28,7 @@ License
 #include "inputChecks.H"
 #include "fvc.H"
 #include "ITstream.H"
-#include "gaussGrad.H"
-#include "extrapolatedCalculatedFvPatchFields.H"
+#include "fusedGaussGrad.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -492,113 +491,6 @@ Foam::tmp<Foam::surfaceScalarField> Foam::segregationFlux::faceSolids() const
 }
 
 
-namespace Foam
-{
-    //- gaussGrad<scalar>::calcGrad of OpenFOAM v1912 with the linear
-    //- interpolate, in its operations and order, the face values not stored
-    static tmp<volVectorField> gaussLinearGrad
-    (
-        const volScalarField& c,
-        const word& name
-    )
-    {
-        const fvMesh& mesh = c.mesh();
-        const surfaceScalarField& w = mesh.surfaceInterpolation::weights();
-        const labelUList& own = mesh.owner();
-        const labelUList& nei = mesh.neighbour();
-        const vectorField& Sf = mesh.Sf();
-
-        tmp<volVectorField> tg
-        (
-            new volVectorField
-            (
-                IOobject
-                (
-                    name,
-                    c.instance(),
-                    mesh,
-                    IOobject::NO_READ,
-                    IOobject::NO_WRITE
-                ),
-                mesh,
-                dimensioned<vector>(c.dimensions()/dimLength, Zero),
-                extrapolatedCalculatedFvPatchField<vector>::typeName
-            )
-        );
-        volVectorField& g = tg.ref();
-        vectorField& ig = g.primitiveFieldRef();
-        const scalarField& ci = c.primitiveField();
-
-        forAll(own, facei)
-        {
-            const label P = own[facei];
-            const label N = nei[facei];
-            const scalar cf = w[facei]*(ci[P] - ci[N]) + ci[N];
-            const vector Sfc = Sf[facei]*cf;
-            ig[P] += Sfc;
-            ig[N] -= Sfc;
-        }
-
-        forAll(mesh.boundary(), patchi)
-        {
-            const fvPatchScalarField& pc = c.boundaryField()[patchi];
-            const labelUList& fc = mesh.boundary()[patchi].faceCells();
-            const vectorField& pSf = mesh.Sf().boundaryField()[patchi];
-
-            if (pc.coupled())
-            {
-                const scalarField& pw = w.boundaryField()[patchi];
-                const scalarField pcf
-                (
-                    pw*pc.patchInternalField()
-                  + (1.0 - pw)*pc.patchNeighbourField()
-                );
-                forAll(fc, j)
-                {
-                    ig[fc[j]] += pSf[j]*pcf[j];
-                }
-            }
-            else
-            {
-                forAll(fc, j)
-                {
-                    ig[fc[j]] += pSf[j]*pc[j];
-                }
-            }
-        }
-
-        ig /= mesh.V();
-
-        g.correctBoundaryConditions();
-
-        // gaussGrad::correctBoundaryConditions, one pass per patch: on the
-        // non-coupled patches the normal component from the patch's snGrad,
-        // g += n (snGrad - n & g), n = S_f/|S_f|
-        volVectorField::Boundary& gbf = g.boundaryFieldRef();
-        forAll(c.boundaryField(), patchi)
-        {
-            const fvPatchScalarField& pc = c.boundaryField()[patchi];
-            if (pc.coupled())
-            {
-                continue;
-            }
-            const vectorField& pSf = mesh.Sf().boundaryField()[patchi];
-            const scalarField& pmagSf = mesh.magSf().boundaryField()[patchi];
-            const tmp<scalarField> tsn(pc.snGrad());
-            const scalarField& sn = tsn();
-            vectorField& pg = gbf[patchi];
-            forAll(pg, j)
-            {
-                const vector n(pSf[j]/pmagSf[j]);
-                pg[j] += n*(sn[j] - (n & pg[j]));
-            }
-        }
-
-        return tg;
-    }
-}
-
-
 Foam::tmp<Foam::volVectorField> Foam::segregationFlux::shareGrad
 (
     const volScalarField& c
@@ -608,7 +500,11 @@ Foam::tmp<Foam::volVectorField> Foam::segregationFlux::shareGrad
     const word name("grad(" + c.name() + ')');
 
     {
-        if (!schemeIs(mesh.gradScheme(name), {"Gauss", "linear"}))
+        if
+        (
+            !schemeIs(mesh.gradScheme(name), {"Gauss", "linear"})
+         && !schemeIs(mesh.gradScheme(name), {"fusedGauss", "linear"})
+        )
         {
             return fvc::grad(c);
         }
@@ -624,7 +520,7 @@ Foam::tmp<Foam::volVectorField> Foam::segregationFlux::shareGrad
         {
             delete pg;
         }
-        return gaussLinearGrad(c, name);
+        return fv::fusedGaussGrad<scalar>::gaussLinear(c, name);
     }
 
     if (pg && pg->upToDate(c))
@@ -635,7 +531,7 @@ Foam::tmp<Foam::volVectorField> Foam::segregationFlux::shareGrad
     {
         delete pg;
     }
-    pg = gaussLinearGrad(c, name).ptr();
+    pg = fv::fusedGaussGrad<scalar>::gaussLinear(c, name).ptr();
     regIOobject::store(pg);
 
     return *pg;
