@@ -67,6 +67,12 @@ Foam::cachedReconstruct::cachedReconstruct(const fvMesh& mesh)
 Foam::tmp<Foam::volVectorField>
 Foam::cachedReconstruct::reconstruct(const surfaceScalarField& ssf) const
 {
+    // invT & surfaceSum(SfHat*ssf) in one pass over the faces: each face's
+    // SfHat*ssf added to its owner and neighbour in surfaceSum's order, then
+    // the patch faces, then the tensor product per cell; the boundary values
+    // are those of correctBoundaryConditions alone (extrapolated, or the
+    // constraint patches' own evaluation of the cell values), so the
+    // intermediate fields' boundaries are not formed
     tmp<volVectorField> trecon
     (
         new volVectorField
@@ -79,10 +85,47 @@ Foam::cachedReconstruct::reconstruct(const surfaceScalarField& ssf) const
                 IOobject::NO_READ,
                 IOobject::NO_WRITE
             ),
-            invT_() & fvc::surfaceSum(SfHat_()*ssf),
+            mesh_,
+            dimensioned<vector>
+            (
+                invT_().dimensions()*SfHat_().dimensions()*ssf.dimensions(),
+                Zero
+            ),
             extrapolatedCalculatedFvPatchVectorField::typeName
         )
     );
+    vectorField& r = trecon.ref().primitiveFieldRef();
+
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const vectorField& SfHatI = SfHat_().primitiveField();
+    const scalarField& ssfI = ssf.primitiveField();
+
+    forAll(own, facei)
+    {
+        const vector v = SfHatI[facei]*ssfI[facei];
+        r[own[facei]] += v;
+        r[nei[facei]] += v;
+    }
+
+    forAll(mesh_.boundary(), patchi)
+    {
+        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+        const vectorField& pSfHat = SfHat_().boundaryField()[patchi];
+        const scalarField& pssf = ssf.boundaryField()[patchi];
+
+        forAll(fc, j)
+        {
+            r[fc[j]] += pSfHat[j]*pssf[j];
+        }
+    }
+
+    const tensorField& invT = invT_().primitiveField();
+    forAll(r, celli)
+    {
+        r[celli] = invT[celli] & r[celli];
+    }
+
     trecon.ref().correctBoundaryConditions();
 
     return trecon;

@@ -34,7 +34,10 @@ Description
     every call: the solver reconstructs the pressure-gradient flux several
     times per step, and that was measured to be half of the run time of a
     hopper discharge.  Compiled with the project's flags, so it is also free
-    of the GCC 12 __restrict__ defect.
+    of the GCC 12 __restrict__ defect.  The sum and the tensor product are
+    one pass over the faces and one over the cells, in surfaceSum's order:
+    the same values bit for bit without the intermediate face and cell
+    fields (bench/optimisations.md).
 
 SourceFiles
     cachedReconstruct.C
