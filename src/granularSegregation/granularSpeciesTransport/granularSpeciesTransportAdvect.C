@@ -34,6 +34,7 @@ Description
 #include "fvc.H"
 #include "MULES.H"
 #include "granularMULES.H"
+#include "limitedCubicFlux.H"
 #include "upwind.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -60,7 +61,11 @@ Foam::granularSpeciesTransport::highOrderFluxes
         (
             i,
             present_[i]
-          ? new surfaceScalarField(name, fvc::flux(phi_, fs[i], fScheme))
+          ? new surfaceScalarField
+            (
+                name,
+                limitedCubicFlux(phi_, fs[i], fScheme)
+            )
           : new surfaceScalarField
             (
                 IOobject(name, mesh_.time().timeName(), mesh_),
@@ -72,7 +77,11 @@ Foam::granularSpeciesTransport::highOrderFluxes
     corrs.set
     (
         N,
-        new surfaceScalarField("phiCorr.air", fvc::flux(phi_, air, fScheme))
+        new surfaceScalarField
+        (
+            "phiCorr.air",
+            limitedCubicFlux(phi_, air, fScheme)
+        )
     );
 
     // Free-surface compression of the total solids (interFoam's cAlpha),

@@ -41,6 +41,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "granularSpeciesTransport.H"
+#include "limitedCubicFlux.H"
 #include "fvm.H"
 #include "fvc.H"
 #include "gaussConvectionScheme.H"
@@ -223,7 +224,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularSpeciesTransport::driftFlux
 {
     if (controls_.driftScheme)
     {
-        return fvc::flux(phiD, fi, word("div(phiDrift,f)"));
+        return limitedCubicFlux(phiD, fi, word("div(phiDrift,f)"));
     }
 
     // as Gauss limitedCubic 1: the flux times its face values
