@@ -1,7 +1,8 @@
 """The fused limitedCubic face flux (src/granularSegregation/limitedCubicFlux,
 the species transport's div(phi,f) and div(phiDrift,f)) against OpenFOAM's
-fvc::flux with the same scheme (Test-limitedCubicFlux): the same face fluxes
-bit for bit on random fields of hexahedra, polyhedra, the short hopper's
+fvc::flux with the same scheme, and the vanLeer face values of the closures'
+shares (limitedFaceValues) against the vanLeer scheme (Test-limitedCubicFlux):
+the same values bit for bit on random fields of hexahedra, polyhedra, the short hopper's
 wedge and two ranks, for k = 1 and k = 0.5; another scheme goes through
 fvc::flux itself; the comparison must see a change of one part in 1e12
 (negative control).
@@ -31,7 +32,8 @@ def _run(case: Case, *args: str, mpi: bool = False, check: bool = True):
     cmd = ("mpirun", "-np", "2", "Test-limitedCubicFlux", "-parallel") if mpi \
         else ("Test-limitedCubicFlux",)
     proc = case.run(*cmd, *args, log="log.flux", check=check, mpi=mpi)
-    out = dict(re.findall(r"^(faces|differingFaces) (\d+)$", proc.stdout, re.M))
+    out = dict(re.findall(r"^(faces|differingFaces|differingFluxes|differingVanLeerValues) (\d+)$",
+                         proc.stdout, re.M))
     return proc, {k: int(v) for k, v in out.items()}
 
 
@@ -60,6 +62,7 @@ def test_limited_cubic_flux_equals_fvc_flux(flux_meshes, kind, scheme):
         _, r = _run(flux_meshes[kind], "-scheme", scheme, *fixed)
         print(kind, scheme, fixed, r)
         assert r["faces"] > 100
+        assert r["differingFluxes"] == 0 and r["differingVanLeerValues"] == 0
         assert r["differingFaces"] == 0
 
 
@@ -80,4 +83,4 @@ def test_limited_cubic_flux_comparison_sees_a_change(flux_meshes):
     (-perturb) must give differing faces and a non-zero exit."""
     proc, r = _run(flux_meshes["wedge"], "-perturb", check=False)
     assert proc.returncode != 0
-    assert r["differingFaces"] > 0
+    assert r["differingFluxes"] > 0 and r["differingVanLeerValues"] > 0

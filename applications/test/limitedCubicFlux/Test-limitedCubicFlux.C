@@ -28,14 +28,16 @@ Application
 Description
     \brief The fused limitedCubic face flux
     (src/granularSegregation/limitedCubicFlux) against OpenFOAM's
-    fvc::flux with the same scheme on random fields of any mesh (wedges,
-    processor patches): the same face fluxes bit for bit.
+    fvc::flux with the same scheme, and the fused vanLeer face values
+    (limitedFaceValues) against the vanLeer scheme's interpolate, on random
+    fields of any mesh (wedges, processor patches): the same values bit for
+    bit.
 
     psi at random in [0, 1) (zeroGradient patches, or fixedValue ones with
     random values: -fixedValue), phi at random on every face; the scheme
     of divSchemes' entry div(phi,psi) (-scheme another name).  Printed: the
-    faces and the faces on which the two fluxes differ in any bit (exit 1
-    if any).  -perturb changes psi by one part in 1e12 for OpenFOAM's flux
+    faces and the faces on which the two fluxes, and the two vanLeer face
+    values, differ in any bit (exit 1 if any).  -perturb changes psi by one part in 1e12 for OpenFOAM's flux
     only: a negative control, the results must then differ.
 
 Usage
@@ -46,6 +48,9 @@ Usage
 
 #include "fvCFD.H"
 #include "limitedCubicFlux.H"
+#include "limitedFaceValues.H"
+#include "NVDTVD.H"
+#include "vanLeer.H"
 #include "Random.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -120,6 +125,14 @@ int main(int argc, char *argv[])
 
     const surfaceScalarField fused(limitedCubicFlux(phi, psi, scheme));
 
+    // The vanLeer face values of limitedFaceValues (the closures' shares)
+    IStringStream noCoeffs("");
+    const vanLeerLimiter<NVDTVD> vanLeer(noCoeffs);
+    const surfaceScalarField fusedVanLeer
+    (
+        limitedFaceValues(phi, psi, vanLeer)
+    );
+
     if (args.found("perturb"))
     {
         psi.primitiveFieldRef() *= 1 + 1e-12;
@@ -127,31 +140,52 @@ int main(int argc, char *argv[])
     }
 
     const surfaceScalarField reference(fvc::flux(phi, psi, scheme));
+    IStringStream vanLeerName("vanLeer");
+    const surfaceScalarField referenceVanLeer
+    (
+        surfaceInterpolationScheme<scalar>::New
+        (
+            mesh, phi, vanLeerName
+        )().interpolate(psi)
+    );
 
-    label n = 0;
-    forAll(fused, facei)
+    auto nDiffering = []
+    (
+        const surfaceScalarField& x,
+        const surfaceScalarField& y
+    )
     {
-        if (std::memcmp(&fused[facei], &reference[facei], sizeof(scalar)))
+        label n = 0;
+        forAll(x, facei)
         {
-            ++n;
-        }
-    }
-    forAll(fused.boundaryField(), patchi)
-    {
-        const scalarField& a = fused.boundaryField()[patchi];
-        const scalarField& b = reference.boundaryField()[patchi];
-        forAll(a, j)
-        {
-            if (std::memcmp(&a[j], &b[j], sizeof(scalar)))
+            if (std::memcmp(&x[facei], &y[facei], sizeof(scalar)))
             {
                 ++n;
             }
         }
-    }
-    reduce(n, sumOp<label>());
+        forAll(x.boundaryField(), patchi)
+        {
+            const scalarField& a = x.boundaryField()[patchi];
+            const scalarField& b = y.boundaryField()[patchi];
+            forAll(a, j)
+            {
+                if (std::memcmp(&a[j], &b[j], sizeof(scalar)))
+                {
+                    ++n;
+                }
+            }
+        }
+        return returnReduce(n, sumOp<label>());
+    };
+
+    const label nFlux = nDiffering(fused, reference);
+    const label nVanLeer = nDiffering(fusedVanLeer, referenceVanLeer);
+    const label n = nFlux + nVanLeer;
 
     Info<< "scheme " << mesh.divScheme(scheme) << nl
         << "faces " << returnReduce(mesh.nFaces(), sumOp<label>()) << nl
+        << "differingFluxes " << nFlux << nl
+        << "differingVanLeerValues " << nVanLeer << nl
         << "differingFaces " << n << endl;
 
     if (n > 0)

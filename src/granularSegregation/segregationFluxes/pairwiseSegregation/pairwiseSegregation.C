@@ -30,6 +30,9 @@ License
 #include "surfaceInterpolationScheme.H"
 #include "IStringStream.H"
 #include "fvc.H"
+#include "limitedFaceValues.H"
+#include "NVDTVD.H"
+#include "vanLeer.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -205,6 +208,24 @@ void Foam::segregationFluxes::pairwiseSegregation::addFluxes
     // A scheme other than upwind reconstructs with the cell gradient
     const bool needGrad = (word(IStringStream(scheme_)()) != "upwind");
 
+    // vanLeer (the default): the face values in one face loop, bitwise
+    // those of the scheme's interpolate (limitedFaceValues)
+    const bool fusedVanLeer = (scheme_ == "vanLeer");
+    IStringStream noCoeffs("");
+    const vanLeerLimiter<NVDTVD> vanLeer(noCoeffs);
+    auto below = [&](const volScalarField& ci)
+    {
+        return fusedVanLeer
+          ? limitedFaceValues(up, ci, vanLeer)
+          : fromBelow().interpolate(ci);
+    };
+    auto above = [&](const volScalarField& ci)
+    {
+        return fusedVanLeer
+          ? limitedFaceValues(down, ci, vanLeer)
+          : fromAbove().interpolate(ci);
+    };
+
     for (label a = 0; a < N; ++a)
     {
         for (label b = 0; b < N; ++b)
@@ -221,7 +242,7 @@ void Foam::segregationFluxes::pairwiseSegregation::addFluxes
                 {
                     shareGrad(c[a]);
                 }
-                cBelow.set(a, fromBelow().interpolate(c[a]).ptr());
+                cBelow.set(a, below(c[a]).ptr());
             }
             if (!cAbove.set(b))
             {
@@ -229,7 +250,7 @@ void Foam::segregationFluxes::pairwiseSegregation::addFluxes
                 {
                     shareGrad(c[b]);
                 }
-                cAbove.set(b, fromAbove().interpolate(c[b]).ptr());
+                cAbove.set(b, above(c[b]).ptr());
             }
 
             // Face fluxes are oriented (they change sign with S_f)
