@@ -39,7 +39,11 @@ Description
     the bulk advection of each species and of air (div(phi,f)) and the
     drift (div(phiDrift,f)) (bench/optimisations.md).
 
-    Any other scheme for that name: fvc::flux itself.
+    Any other scheme for that name: fvc::flux itself.  The loop is that of
+    limitedFaceValues with the product by phi inside it: phi times
+    limitedFaceValues' field gives the same fluxes but was measured 0.08 M
+    instructions per step dearer on the benchmark wedge (the extra face
+    field and pass; 43.98 against 44.06 M).
 
 SourceFiles
     limitedCubicFlux.C

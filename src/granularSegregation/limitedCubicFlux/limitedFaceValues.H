@@ -36,7 +36,8 @@ Description
     \f$ w \psi_P + (1 - w) \psi_N \f$, the other patch faces the patch
     value), without the limiter and weight fields.  The flux-form closures'
     shares from below and above with the vanLeer scheme
-    (pairwiseSegregation).
+    (pairwiseSegregation); limitedCubicFlux has the same loop with the
+    product by the flux inside it (cheaper than a second pass).
 
 SourceFiles
     limitedFaceValues.H
