@@ -1,6 +1,8 @@
 """Small cases for the solver-level tests, built from Python."""
 from __future__ import annotations
 
+import re
+import shutil
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -111,4 +113,33 @@ def hopper_wedge(
     return case
 
 
+def run_test_app(case: Case, app: str, *args: str, mpi: bool = False,
+                 check: bool = True, log: str = "log.test"):
+    """Run one of applications/test's bitwise comparisons (serial, or
+    mpirun -np 2 ... -parallel in a decomposed case): its process and the
+    "key integer" lines it prints, as a dict."""
+    cmd = ("mpirun", "-np", "2", app, "-parallel") if mpi else (app,)
+    proc = case.run(*cmd, *args, log=log, check=check, mpi=mpi)
+    out = re.findall(r"^([\w.]+) (-?\d+)$", proc.stdout, re.M)
+    return proc, {k: int(v) for k, v in out}
+
+
+def decomposed_copy(case: Case, root: Path) -> Case:
+    """A copy of the case decomposed on 2 ranks (simple, 2 1 1)."""
+    par = Case(root)
+    shutil.copytree(case.root, par.root)
+    par.write("system/decomposeParDict",
+              "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+    par.run("decomposePar")
+    return par
+
+
+def prepared_coarse_hopper(root: Path) -> Case:
+    """tutorials/shortHopper6040 copied to root/shortHopper6040 and prepared
+    at 5 mm (Allrun -coarse -prepare: the wedge mesh and initial fields)."""
+    from gsf.case.foamcase import PROJECT
+    case = Case(root / "shortHopper6040")
+    shutil.copytree(PROJECT / "tutorials" / "shortHopper6040", case.root)
+    case.run("./Allrun", "-coarse", "-prepare", case_flag=False)
+    return case
 

@@ -8,20 +8,16 @@ change of one part in 1e12 (negative control); any interpolation but linear
 is a fatal input error.
 """
 import re
-import shutil
 
 import pytest
 
-from gsf.case.foamcase import PROJECT, Case
+from builders import decomposed_copy, prepared_coarse_hopper, run_test_app
+from gsf.case.foamcase import Case
 from gsf.mesh import testmeshes as meshes
 
 
 def _run(case: Case, *args: str, mpi: bool = False, check: bool = True):
-    cmd = ("mpirun", "-np", "2", "Test-fusedGaussGrad", "-parallel") if mpi \
-        else ("Test-fusedGaussGrad",)
-    proc = case.run(*cmd, *args, log="log.grad", check=check, mpi=mpi)
-    out = dict(re.findall(r"^([\w.]+) (\d+)$", proc.stdout, re.M))
-    return proc, {k: int(v) for k, v in out.items()}
+    return run_test_app(case, "Test-fusedGaussGrad", *args, mpi=mpi, check=check, log="log.grad")
 
 
 @pytest.fixture(scope="module")
@@ -33,10 +29,7 @@ def grad_meshes(tmp_path_factory):
         case = Case(tmp_path_factory.mktemp(kind))
         meshes.build(case, kind, n)
         out[kind] = case
-    hopper = Case(tmp_path_factory.mktemp("wedge") / "shortHopper6040")
-    shutil.copytree(PROJECT / "tutorials" / "shortHopper6040", hopper.root)
-    hopper.run("./Allrun", "-coarse", "-prepare", case_flag=False)
-    out["wedge"] = hopper
+    out["wedge"] = prepared_coarse_hopper(tmp_path_factory.mktemp("wedge"))
     return out
 
 
@@ -54,11 +47,7 @@ def test_fused_gauss_equals_gauss_linear(grad_meshes, kind, fixed):
 
 def test_fused_gauss_parallel(grad_meshes, tmp_path):
     """Two ranks: the processor faces' interpolation with the patch weights."""
-    case = Case(tmp_path / "parallel")
-    shutil.copytree(grad_meshes["hex"].root, case.root)
-    case.write("system/decomposeParDict",
-               "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
-    case.run("decomposePar")
+    case = decomposed_copy(grad_meshes["hex"], tmp_path / "parallel")
     _, r = _run(case, "-fixedValue", mpi=True)
     assert r["differingValues"] == 0
 
@@ -74,9 +63,7 @@ def test_fused_gauss_comparison_sees_a_change(grad_meshes):
 def test_fused_gauss_takes_only_linear(tmp_path):
     """fusedGauss with another interpolation stops the solver before its
     first step, naming fvSchemes and the interpolation."""
-    case = Case(tmp_path / "shortHopper6040")
-    shutil.copytree(PROJECT / "tutorials" / "shortHopper6040", case.root)
-    case.run("./Allrun", "-coarse", "-prepare", case_flag=False)
+    case = prepared_coarse_hopper(tmp_path)
     fs = case.root / "system" / "fvSchemes"
     text, n = re.subn(r"default fusedGauss linear;", "default fusedGauss upwind;",
                       fs.read_text())

@@ -5,10 +5,9 @@ ranks (processor patches), with fewer passes than nLimiterIter where the
 limiters stop changing; the comparison itself must see a change of one part
 in 1e12 (negative control).
 """
-import re
-import shutil
-
 import pytest
+
+from builders import decomposed_copy, run_test_app
 
 from gsf.case.foamcase import Case
 from gsf.mesh import testmeshes as meshes
@@ -17,12 +16,8 @@ N_LIMITER_ITER = 5
 
 
 def _run(case: Case, *args: str, mpi: bool = False, check: bool = True):
-    cmd = ("mpirun", "-np", "2", "Test-granularMULES", "-parallel") if mpi \
-        else ("Test-granularMULES",)
-    proc = case.run(*cmd, *args, log="log.mules", check=check, mpi=mpi)
-    out = dict(re.findall(r"^(\w+) (\S+)$", proc.stdout, re.M))
-    return proc, {k: int(out[k]) for k in ("nLimiterIter", "passes", "limitedFaces",
-                                           "differingFaces") if k in out}
+    return run_test_app(case, "Test-granularMULES", *args, mpi=mpi, check=check,
+                        log="log.mules")
 
 
 @pytest.fixture(scope="module")
@@ -71,11 +66,7 @@ def test_granular_mules_fixed_value_patches(mules_meshes):
 def test_granular_mules_parallel(mules_meshes, tmp_path):
     """Two ranks: the processor faces' limiters synchronised, the same
     result as MULES::limit on each rank."""
-    case = Case(tmp_path / "parallel")
-    shutil.copytree(mules_meshes["hex"].root, case.root)
-    case.write("system/decomposeParDict",
-               "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
-    case.run("decomposePar")
+    case = decomposed_copy(mules_meshes["hex"], tmp_path / "parallel")
     _, r = _run(case, "-amplitude", "2", mpi=True)
     assert r["differingFaces"] == 0 and r["limitedFaces"] > 0
 

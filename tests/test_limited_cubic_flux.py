@@ -8,11 +8,11 @@ fvc::flux itself; the comparison must see a change of one part in 1e12
 (negative control).
 """
 import re
-import shutil
 
 import pytest
 
-from gsf.case.foamcase import PROJECT, Case
+from builders import decomposed_copy, prepared_coarse_hopper, run_test_app
+from gsf.case.foamcase import Case
 from gsf.mesh import testmeshes as meshes
 
 ENTRIES = """    div(phi,psi)    Gauss limitedCubic 1;
@@ -29,12 +29,7 @@ def _add_schemes(case: Case) -> None:
 
 
 def _run(case: Case, *args: str, mpi: bool = False, check: bool = True):
-    cmd = ("mpirun", "-np", "2", "Test-limitedCubicFlux", "-parallel") if mpi \
-        else ("Test-limitedCubicFlux",)
-    proc = case.run(*cmd, *args, log="log.flux", check=check, mpi=mpi)
-    out = dict(re.findall(r"^(faces|differingFaces|differingFluxes|differingVanLeerValues) (\d+)$",
-                         proc.stdout, re.M))
-    return proc, {k: int(v) for k, v in out.items()}
+    return run_test_app(case, "Test-limitedCubicFlux", *args, mpi=mpi, check=check, log="log.flux")
 
 
 @pytest.fixture(scope="module")
@@ -45,10 +40,7 @@ def flux_meshes(tmp_path_factory):
         case = Case(tmp_path_factory.mktemp(kind))
         meshes.build(case, kind, n)
         out[kind] = case
-    hopper = Case(tmp_path_factory.mktemp("wedge") / "shortHopper6040")
-    shutil.copytree(PROJECT / "tutorials" / "shortHopper6040", hopper.root)
-    hopper.run("./Allrun", "-coarse", "-prepare", case_flag=False)
-    out["wedge"] = hopper
+    out["wedge"] = prepared_coarse_hopper(tmp_path_factory.mktemp("wedge"))
     for case in out.values():
         _add_schemes(case)
     return out
@@ -69,11 +61,7 @@ def test_limited_cubic_flux_equals_fvc_flux(flux_meshes, kind, scheme):
 def test_limited_cubic_flux_parallel(flux_meshes, tmp_path):
     """Two ranks: the processor faces' limiter from both sides' values and
     gradients."""
-    case = Case(tmp_path / "parallel")
-    shutil.copytree(flux_meshes["hex"].root, case.root)
-    case.write("system/decomposeParDict",
-               "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
-    case.run("decomposePar")
+    case = decomposed_copy(flux_meshes["hex"], tmp_path / "parallel")
     _, r = _run(case, "-fixedValue", mpi=True)
     assert r["differingFaces"] == 0
 

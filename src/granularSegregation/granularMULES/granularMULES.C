@@ -47,12 +47,14 @@ static inline bool differs(const scalar a, const scalar b)
 }
 
 
-//- Face limiters allLambda (all faces, initially 1) of the correction
-//- phiCorr to the bounded flux phiBD of psi on a static mesh, MULES::limiter
-//- with a unit density and no sources; returns the passes it took
+//- Face limiters allLambda (all faces, initially 1; lambda is the face
+//- field sliced on it) of the correction phiCorr to the bounded flux phiBD
+//- of psi on a static mesh, MULES::limiter with a unit density and no
+//- sources; returns the passes it took
 static label limiter
 (
     scalarField& allLambda,
+    surfaceScalarField& lambda,
     const scalar rDeltaT,
     const volScalarField& psi,
     const surfaceScalarField& phiBD,
@@ -108,23 +110,6 @@ static label limiter
 
     const scalarField& phiCorrIf = phiCorr;
     const surfaceScalarField::Boundary& phiCorrBf = phiCorr.boundaryField();
-
-    slicedSurfaceScalarField lambda
-    (
-        IOobject
-        (
-            "lambda",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh,
-        dimless,
-        allLambda,
-        false   // Use slices for the couples
-    );
 
     scalarField& lambdaIf = lambda;
     surfaceScalarField::Boundary& lambdaBf = lambda.boundaryFieldRef();
@@ -504,7 +489,10 @@ Foam::label Foam::granularMULES::limit
     );
 
     const label nPasses =
-        limiter(allLambda, rDeltaT, psi, phiBD, phiCorr, psiMax, psiMin);
+        limiter
+        (
+            allLambda, lambda, rDeltaT, psi, phiBD, phiCorr, psiMax, psiMin
+        );
 
     if (returnCorr)
     {
