@@ -104,24 +104,27 @@ static void faceLimiters
 }
 
 
-//- Solids in- and outflow per cell over deltaT [m3] with the face
-//- limiters; the inflow either limited too or (raw) as the unlimited
-//- fluxes bring it
-static void balance
+//- The face limiters (as faceLimiters) and the solids in- and outflow per
+//- cell over deltaT [m3] with them, in one pass over the faces of each
+//- species (one face loop instead of two, and no re-reading of the face
+//- limiters; bench/optimisations.md)
+static void limitAndBalance
 (
     const PtrList<surfaceScalarField>& F,
     const boolList& active,
-    const PtrList<scalarField>& lamI,
-    const PtrList<FieldField<Field, scalar>>& lamB,
+    const PtrList<volScalarField>& lamOut,
+    const volScalarField& lamIn,
     const scalar deltaT,
-    const bool raw,
+    PtrList<scalarField>& lamI,
+    PtrList<FieldField<Field, scalar>>& lamB,
     scalarField& in,
     scalarField& out
 )
 {
-    const fvMesh& mesh = F[0].mesh();
+    const fvMesh& mesh = lamIn.mesh();
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
+    const scalarField& li = lamIn.primitiveField();
 
     in = 0;
     out = 0;
@@ -133,7 +136,8 @@ static void balance
             continue;
         }
         const scalarField& Fi = F[i];
-        const scalarField& lf = lamI[i];
+        const scalarField& lo = lamOut[i].primitiveField();
+        scalarField& lf = lamI[i];
 
         forAll(own, facei)
         {
@@ -143,21 +147,51 @@ static void balance
 
             if (Ff > 0)
             {
-                out[o] += lf[facei]*Ff;
-                in[n] += (raw ? Ff : lf[facei]*Ff);
+                const scalar l = min(lo[o], li[n]);
+                lf[facei] = l;
+                out[o] += l*Ff;
+                in[n] += l*Ff;
             }
             else
             {
-                out[n] -= lf[facei]*Ff;
-                in[o] -= (raw ? Ff : lf[facei]*Ff);
+                const scalar l = min(lo[n], li[o]);
+                lf[facei] = l;
+                out[n] -= l*Ff;
+                in[o] -= l*Ff;
             }
         }
 
         forAll(mesh.boundary(), patchi)
         {
-            const labelUList& fc = mesh.boundary()[patchi].faceCells();
             const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
-            const scalarField& lp = lamB[i][patchi];
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            scalarField& lp = lamB[i][patchi];
+
+            if (mesh.boundary()[patchi].coupled())
+            {
+                const fvPatchScalarField& loB =
+                    lamOut[i].boundaryField()[patchi];
+                const fvPatchScalarField& liB = lamIn.boundaryField()[patchi];
+                const scalarField loP(loB.patchInternalField());
+                const scalarField loN(loB.patchNeighbourField());
+                const scalarField liP(liB.patchInternalField());
+                const scalarField liN(liB.patchNeighbourField());
+
+                forAll(lp, j)
+                {
+                    lp[j] =
+                        (Fp[j] > 0)
+                      ? min(loP[j], liN[j])
+                      : min(loN[j], liP[j]);
+                }
+            }
+            else
+            {
+                forAll(lp, j)
+                {
+                    lp[j] = (Fp[j] > 0) ? lo[fc[j]] : 1.0;
+                }
+            }
 
             forAll(fc, j)
             {
@@ -167,7 +201,7 @@ static void balance
                 }
                 else
                 {
-                    in[fc[j]] -= (raw ? Fp[j] : lp[j]*Fp[j]);
+                    in[fc[j]] -= lp[j]*Fp[j];
                 }
             }
         }
@@ -175,6 +209,63 @@ static void balance
 
     in *= deltaT;
     out *= deltaT;
+}
+
+
+//- Solids inflow per cell over deltaT [m3] as the unlimited fluxes bring
+//- it (the strict pass)
+static void rawInflow
+(
+    const PtrList<surfaceScalarField>& F,
+    const boolList& active,
+    const scalar deltaT,
+    scalarField& in
+)
+{
+    const fvMesh& mesh = F[0].mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    in = 0;
+
+    forAll(F, i)
+    {
+        if (!active[i])
+        {
+            continue;
+        }
+        const scalarField& Fi = F[i];
+
+        forAll(own, facei)
+        {
+            const scalar Ff = Fi[facei];
+
+            if (Ff > 0)
+            {
+                in[nei[facei]] += Ff;
+            }
+            else
+            {
+                in[own[facei]] -= Ff;
+            }
+        }
+
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
+
+            forAll(fc, j)
+            {
+                if (!(Fp[j] > 0))
+                {
+                    in[fc[j]] -= Fp[j];
+                }
+            }
+        }
+    }
+
+    in *= deltaT;
 }
 
 
@@ -193,41 +284,16 @@ static inline bool overCap
     return f*V + in - out > (max(fCap, f) + tol)*V;
 }
 
-} // End namespace packingLimiter
-} // End namespace Foam
 
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::packingLimiter::control::control()
-:
-    nIter(20),
-    tolerance(1e-12)
-{}
-
-
-Foam::packingLimiter::control::control(const dictionary& dict)
-:
-    nIter(dict.getOrDefault<label>("nDriftLimiterIter", 20)),
-    tolerance(1e-12)
-{
-    if (nIter < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword 'nDriftLimiterIter' in " << dict.name()
-            << " must be >= 0, found " << nIter << nl
-            << exit(FatalIOError);
-    }
-}
-
-
-// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
-
-Foam::tmp<Foam::volScalarField> Foam::packingLimiter::outflowLimiter
+//- The outflow limiter (outflowLimiter); its boundary values evaluated only
+//- if asked (limit reads them on coupled patches only, and evaluates them
+//- only if the mesh has any)
+static tmp<volScalarField> outflowLimiterField
 (
     const volScalarField& fi,
     const surfaceScalarField& Fi,
-    const scalar deltaT
+    const scalar deltaT,
+    const bool evaluate
 )
 {
     const fvMesh& mesh = fi.mesh();
@@ -239,7 +305,15 @@ Foam::tmp<Foam::volScalarField> Foam::packingLimiter::outflowLimiter
     (
         new volScalarField
         (
-            IOobject("lamOut", mesh.time().timeName(), mesh),
+            IOobject
+            (
+                "lamOut",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
             mesh,
             dimensionedScalar("one", dimless, 1.0),
             calculatedFvPatchScalarField::typeName
@@ -285,9 +359,69 @@ Foam::tmp<Foam::volScalarField> Foam::packingLimiter::outflowLimiter
         lo[celli] = (q > content) ? content/q : 1.0;
     }
 
-    lamOut.correctBoundaryConditions();
+    if (evaluate)
+    {
+        lamOut.correctBoundaryConditions();
+    }
 
     return tlamOut;
+}
+
+
+//- Has the mesh (on any rank) a coupled patch?  The limiter reads its
+//- fields' boundary values there only
+static bool anyCoupled(const fvMesh& mesh)
+{
+    bool coupled = false;
+    forAll(mesh.boundary(), patchi)
+    {
+        if (mesh.boundary()[patchi].coupled())
+        {
+            coupled = true;
+        }
+    }
+    reduce(coupled, orOp<bool>());
+    return coupled;
+}
+
+} // End namespace packingLimiter
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::packingLimiter::control::control()
+:
+    nIter(20),
+    tolerance(1e-12)
+{}
+
+
+Foam::packingLimiter::control::control(const dictionary& dict)
+:
+    nIter(dict.getOrDefault<label>("nDriftLimiterIter", 20)),
+    tolerance(1e-12)
+{
+    if (nIter < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'nDriftLimiterIter' in " << dict.name()
+            << " must be >= 0, found " << nIter << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volScalarField> Foam::packingLimiter::outflowLimiter
+(
+    const volScalarField& fi,
+    const surfaceScalarField& Fi,
+    const scalar deltaT
+)
+{
+    return outflowLimiterField(fi, Fi, deltaT, true);
 }
 
 
@@ -309,20 +443,35 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
     const scalarField& f = fField.primitiveField();
     const scalar tol = ctrl.tolerance;
 
+    // Boundary values are read on coupled patches only: evaluated if any
+    const bool coupled = anyCoupled(mesh);
+
     // Outflow limiters per species and cell: outflow <= content
     PtrList<volScalarField> lamOut(N);
     forAll(F, i)
     {
         if (active[i])
         {
-            lamOut.set(i, outflowLimiter(fs[i], F[i], deltaT).ptr());
+            lamOut.set
+            (
+                i,
+                outflowLimiterField(fs[i], F[i], deltaT, coupled).ptr()
+            );
         }
     }
 
     // Inflow limiter of solids per cell: f stays <= fMax
     volScalarField lamIn
     (
-        IOobject("lamIn", mesh.time().timeName(), mesh),
+        IOobject
+        (
+            "lamIn",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
         mesh,
         dimensionedScalar("one", dimless, 1.0),
         calculatedFvPatchScalarField::typeName
@@ -356,8 +505,7 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
 
     for (label iter = 0; iter <= ctrl.nIter; ++iter)
     {
-        faceLimiters(F, active, lamOut, lamIn, lamI, lamB);
-        balance(F, active, lamI, lamB, deltaT, false, in, out);
+        limitAndBalance(F, active, lamOut, lamIn, deltaT, lamI, lamB, in, out);
 
         label nViolated = 0;
         forAll(li, celli)
@@ -413,7 +561,10 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
                 }
             }
         }
-        lamIn.correctBoundaryConditions();
+        if (coupled)
+        {
+            lamIn.correctBoundaryConditions();
+        }
     }
 
     if (!converged)
@@ -424,7 +575,7 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
         // limited inflow as the reference a cell whose donors are limited
         // below its own limiter would still take in more than its room
         // (a 3D hopper mapped onto a finer mesh packed to fMax + 0.048 so)
-        balance(F, active, lamI, lamB, deltaT, true, in, out);
+        rawInflow(F, active, deltaT, in);
 
         forAll(li, celli)
         {
@@ -434,7 +585,10 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
                 li[celli] = min(li[celli], room/in[celli]);
             }
         }
-        lamIn.correctBoundaryConditions();
+        if (coupled)
+        {
+            lamIn.correctBoundaryConditions();
+        }
         faceLimiters(F, active, lamOut, lamIn, lamI, lamB);
 
         res.strict = true;
