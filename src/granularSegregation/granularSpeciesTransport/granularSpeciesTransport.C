@@ -63,6 +63,34 @@ void Foam::addMagSum(const surfaceScalarField& F, scalarField& sumPhi)
 }
 
 
+void Foam::netOutflow(const surfaceScalarField& F, scalarField& sumF)
+{
+    const fvMesh& mesh = F.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const scalarField& FI = F.primitiveField();
+
+    sumF = Zero;
+
+    forAll(own, facei)
+    {
+        sumF[own[facei]] += FI[facei];
+        sumF[nei[facei]] -= FI[facei];
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const labelUList& fc = mesh.boundary()[patchi].faceCells();
+        const scalarField& Fp = F.boundaryField()[patchi];
+
+        forAll(fc, j)
+        {
+            sumF[fc[j]] += Fp[j];
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Controls  * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -406,8 +434,6 @@ void Foam::granularSpeciesTransport::applyFluxes
     // The divergence of each flux summed into one work field (the sums of
     // fvc::surfaceIntegrate, no volField)
     scalarField divF(mesh_.nCells());
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
     const scalarField& V = mesh_.V();
 
     forAll(fs, i)
@@ -418,24 +444,7 @@ void Foam::granularSpeciesTransport::applyFluxes
         }
         volScalarField& fi = fs[i];
 
-        // fvc::surfaceIntegrate's sums in its order, the patch addressing
-        // taken once per patch
-        divF = Zero;
-        const scalarField& Fi = F[i].primitiveField();
-        forAll(own, facei)
-        {
-            divF[own[facei]] += Fi[facei];
-            divF[nei[facei]] -= Fi[facei];
-        }
-        forAll(mesh_.boundary(), patchi)
-        {
-            const labelUList& fc = mesh_.boundary()[patchi].faceCells();
-            const scalarField& pF = F[i].boundaryField()[patchi];
-            forAll(fc, j)
-            {
-                divF[fc[j]] += pF[j];
-            }
-        }
+        netOutflow(F[i], divF);
         scalarField& fI = fi.primitiveFieldRef();
         forAll(fI, celli)
         {

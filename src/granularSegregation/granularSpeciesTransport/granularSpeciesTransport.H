@@ -461,6 +461,11 @@ public:
 //- Sum over faces of |flux| per cell, added to sumPhi
 void addMagSum(const surfaceScalarField& F, scalarField& sumPhi);
 
+//- Net outflow of the face flux F per cell [F's units]: the sums of
+//- fvc::surfaceIntegrate in its order (bitwise the same before its division
+//- by the cell volume), without its volField and boundary evaluation
+void netOutflow(const surfaceScalarField& F, scalarField& sumF);
+
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -186,6 +186,8 @@ void Foam::granularSpeciesTransport::advect(const scalar deltaT)
     // f_i >= 0 and f <= fMax exactly, reducing a correction only where
     // needed.
     const upwind<scalar> upwindPhi(mesh_, phi_);
+    const scalarField& V = mesh_.V();
+    scalarField divF(nCells);
 
     forAll(fs, i)
     {
@@ -200,9 +202,14 @@ void Foam::granularSpeciesTransport::advect(const scalar deltaT)
 
         alphaPhi = upwindPhi.flux(fi);
 
-        fi.primitiveFieldRef() =
-            fi.oldTime().primitiveField()
-          - deltaT*fvc::surfaceIntegrate(alphaPhi)().primitiveField();
+        // fi0 - deltaT*fvc::surfaceIntegrate(alphaPhi), bit for bit
+        netOutflow(alphaPhi, divF);
+        const scalarField& f0 = fi.oldTime().primitiveField();
+        scalarField& fI = fi.primitiveFieldRef();
+        forAll(fI, celli)
+        {
+            fI[celli] = f0[celli] - deltaT*(divF[celli]/V[celli]);
+        }
         fi.correctBoundaryConditions();
     }
     mixture_.correctDensity();

@@ -155,6 +155,8 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
         addMagSum(seg.fluxRate(), sumPhiMax_);
     }
 
+    scalarField divF(mesh_.nCells());
+
     forAll(fs, i)
     {
         volScalarField& fi = fs[i];
@@ -171,13 +173,40 @@ void Foam::granularSpeciesTransport::driftAndDiffuse(const scalar deltaT)
                *fvc::interpolate(fi)*bedFaces()
             );
 
+            // rDeltaT*fStar - fvc::div(F[i]) as the matrix takes it (its
+            // cell values only), bit for bit, without the volFields
+            volScalarField::Internal rhs
+            (
+                IOobject
+                (
+                    "fStarRhs",
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                mesh_,
+                dimensionedScalar(fi.dimensions()/dimTime, Zero)
+            );
+            {
+                netOutflow(F[i], divF);
+                const scalarField& fS = fStar.primitiveField();
+                const scalarField& V = mesh_.V();
+                scalarField& r = rhs.field();
+                forAll(r, celli)
+                {
+                    r[celli] =
+                        rDeltaT.value()*fS[celli] - divF[celli]/V[celli];
+                }
+            }
+
             fvScalarMatrix fEqn
             (
                 fvm::Sp(rDeltaT, fi)
               - fvm::laplacian(gamma, fi)
              ==
-                rDeltaT*fStar
-              - fvc::div(F[i])
+                rhs
             );
 
             if (sources.set(i))

@@ -62,7 +62,7 @@ Foam::segregationFluxes::shearInduced::shearInduced
 
 
 Foam::tmp<Foam::surfaceScalarField>
-Foam::segregationFluxes::shearInduced::calcDirFlux() const
+Foam::segregationFluxes::shearInduced::calcDirFluxFields() const
 {
     const fvMesh& mesh = mixture_.mesh();
     const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
@@ -79,6 +79,143 @@ Foam::segregationFluxes::shearInduced::calcDirFlux() const
     tmp<surfaceScalarField> tflux(fvc::interpolate(dir) & mesh.Sf());
     zeroBoundaries(tflux.ref());
     tflux.ref().rename("shearInducedDirectionFlux");
+
+    return tflux;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationFluxes::shearInduced::calcDirFlux() const
+{
+    const fvMesh& mesh = mixture_.mesh();
+
+    // Linear interpolation of the direction (the default): the loops
+    // below; any other scheme: the field expressions
+    {
+        const ITstream& is =
+            mesh.interpolationScheme("interpolate(shearInducedDirection)");
+        if
+        (
+            is.size() != 1
+         || !is[0].isWord()
+         || is[0].wordToken() != "linear"
+        )
+        {
+            return calcDirFluxFields();
+        }
+    }
+
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+    const tmp<volTensorField> tgradU(fvc::grad(U));
+    const volTensorField& gradU = tgradU();
+
+    const vector ones(1, 1, 1);
+
+    // The same values bit for bit as the field expressions (each cell's
+    // and face's operations in their order), without their five cell and
+    // two face fields and their boundary values, which the flux does not
+    // use off the coupled patches (zeroBoundaries): the direction per
+    // cell, and on coupled patches from the patch values as the
+    // expressions make them (a processor patch's neighbour values are
+    // those; a cyclic's come from the cells)
+    volVectorField dir
+    (
+        IOobject
+        (
+            "shearInducedDirection",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedVector(gradU.dimensions()/dimVelocity, Zero)
+    );
+    {
+        const tensorField& gI = gradU.primitiveField();
+        const vectorField& UI = U.primitiveField();
+        vectorField& dI = dir.primitiveFieldRef();
+
+        forAll(dI, celli)
+        {
+            dI[celli] = (gI[celli] & ones)/(mag(UI[celli]) + U0_);
+        }
+    }
+
+    volVectorField::Boundary& dirBf = dir.boundaryFieldRef();
+    forAll(dirBf, patchi)
+    {
+        if (dirBf[patchi].coupled())
+        {
+            const fvPatchTensorField& gP = gradU.boundaryField()[patchi];
+            const fvPatchVectorField& UP = U.boundaryField()[patchi];
+            fvPatchVectorField& dP = dirBf[patchi];
+
+            forAll(dP, j)
+            {
+                dP[j] = (gP[j] & ones)/(mag(UP[j]) + U0_);
+            }
+        }
+    }
+
+    tmp<surfaceScalarField> tflux
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "shearInducedDirectionFlux",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh,
+            dimensionedScalar(dir.dimensions()*dimArea, Zero)
+        )
+    );
+    surfaceScalarField& flux = tflux.ref();
+    flux.setOriented();     // a flux, as interpolate(dir) & Sf
+
+    const surfaceScalarField& w = mesh.surfaceInterpolation::weights();
+    const scalarField& wI = w.primitiveField();
+    const vectorField& SfI = mesh.Sf().primitiveField();
+    const vectorField& dI = dir.primitiveField();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    scalarField& fluxI = flux.primitiveFieldRef();
+
+    forAll(own, facei)
+    {
+        const vector df
+        (
+            wI[facei]*(dI[own[facei]] - dI[nei[facei]]) + dI[nei[facei]]
+        );
+        fluxI[facei] = df & SfI[facei];
+    }
+
+    surfaceScalarField::Boundary& fluxBf = flux.boundaryFieldRef();
+    forAll(fluxBf, patchi)
+    {
+        const fvPatchVectorField& dP = dirBf[patchi];
+
+        if (dP.coupled())
+        {
+            const scalarField& pw = w.boundaryField()[patchi];
+            const vectorField& pSf = mesh.Sf().boundaryField()[patchi];
+            const vectorField dPI(dP.patchInternalField());
+            const vectorField dPN(dP.patchNeighbourField());
+            scalarField& fP = fluxBf[patchi];
+
+            forAll(fP, j)
+            {
+                const vector df(pw[j]*dPI[j] + (1.0 - pw[j])*dPN[j]);
+                fP[j] = df & pSf[j];
+            }
+        }
+    }
 
     return tflux;
 }

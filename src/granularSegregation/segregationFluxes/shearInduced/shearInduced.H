@@ -91,8 +91,14 @@ class shearInduced
 
     // Private Member Functions
 
-        //- The eta-free face flux of the current velocity
+        //- The eta-free face flux of the current velocity: the loops of
+        //- calcDirFlux for linear interpolation (the default), bitwise the
+        //- same as calcDirFluxFields
         tmp<surfaceScalarField> calcDirFlux() const;
+
+        //- The same by OpenFOAM's field expressions (any interpolation
+        //- scheme)
+        tmp<surfaceScalarField> calcDirFluxFields() const;
 
 
 public:
