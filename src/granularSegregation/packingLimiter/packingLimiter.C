@@ -212,14 +212,16 @@ static void limitAndBalance
 }
 
 
-//- Solids inflow per cell over deltaT [m3] as the unlimited fluxes bring
-//- it (the strict pass)
-static void rawInflow
+//- Solids in- and outflow per cell over deltaT [m3] of the unlimited
+//- fluxes (the face limiters all 1: bitwise the same sums as
+//- limitAndBalance's then, 1*F being F)
+static void rawBalance
 (
     const PtrList<surfaceScalarField>& F,
     const boolList& active,
     const scalar deltaT,
-    scalarField& in
+    scalarField& in,
+    scalarField& out
 )
 {
     const fvMesh& mesh = F[0].mesh();
@@ -227,6 +229,7 @@ static void rawInflow
     const labelUList& nei = mesh.neighbour();
 
     in = 0;
+    out = 0;
 
     forAll(F, i)
     {
@@ -242,10 +245,12 @@ static void rawInflow
 
             if (Ff > 0)
             {
+                out[own[facei]] += Ff;
                 in[nei[facei]] += Ff;
             }
             else
             {
+                out[nei[facei]] -= Ff;
                 in[own[facei]] -= Ff;
             }
         }
@@ -257,7 +262,11 @@ static void rawInflow
 
             forAll(fc, j)
             {
-                if (!(Fp[j] > 0))
+                if (Fp[j] > 0)
+                {
+                    out[fc[j]] += Fp[j];
+                }
+                else
                 {
                     in[fc[j]] -= Fp[j];
                 }
@@ -266,6 +275,7 @@ static void rawInflow
     }
 
     in *= deltaT;
+    out *= deltaT;
 }
 
 
@@ -460,6 +470,55 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
         }
     }
 
+    // No species' outflow limited (on any rank): the first iteration's
+    // face limiters are then all 1, its in- and outflow those of the raw
+    // fluxes, and if no cell goes over the cap the fluxes are left as they
+    // are (the same bits as multiplying them by 1)
+    {
+        bool outflowLimited = false;
+        forAll(lamOut, i)
+        {
+            if (!lamOut.set(i))
+            {
+                continue;
+            }
+            const scalarField& lo = lamOut[i].primitiveField();
+            forAll(lo, celli)
+            {
+                if (lo[celli] < 1)
+                {
+                    outflowLimited = true;
+                    break;
+                }
+            }
+        }
+        reduce(outflowLimited, orOp<bool>());
+
+        if (!outflowLimited)
+        {
+            scalarField in(nCells), out(nCells);
+            rawBalance(F, active, deltaT, in, out);
+
+            label nViolated = 0;
+            forAll(in, celli)
+            {
+                if
+                (
+                    overCap(f[celli], V[celli], in[celli], out[celli], fMax, tol)
+                )
+                {
+                    ++nViolated;
+                }
+            }
+            reduce(nViolated, sumOp<label>());
+
+            if (nViolated == 0)
+            {
+                return result();
+            }
+        }
+    }
+
     // Inflow limiter of solids per cell: f stays <= fMax
     volScalarField lamIn
     (
@@ -575,7 +634,7 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
         // limited inflow as the reference a cell whose donors are limited
         // below its own limiter would still take in more than its room
         // (a 3D hopper mapped onto a finer mesh packed to fMax + 0.048 so)
-        rawInflow(F, active, deltaT, in);
+        rawBalance(F, active, deltaT, in, out);
 
         forAll(li, celli)
         {

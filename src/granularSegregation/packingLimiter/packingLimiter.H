@@ -48,6 +48,10 @@ Description
       limiter scaled on the raw (unlimited) inflow with the outflow not
       counted, which always holds the bound.
 
+    If no species' outflow limiter is below 1 and no cell goes over the cap
+    with the raw fluxes, the fluxes are returned as they are: what the
+    first iteration gives then, without its face fields.
+
     A cell already above \f$f_{max}\f$ (by the continuity error of the bulk
     flux) may not gain solids, but is not counted as a violation.  Species
     that are not active carry no flux and are skipped.
