@@ -56,18 +56,18 @@ SourceFiles
 namespace Foam
 {
 
+//- The face values with the gradient of vf given (the one fvc::grad(vf)
+//- returns: the caller's cached gradient, without the cache's lookup)
 template<class Limiter>
 tmp<surfaceScalarField> limitedFaceValues
 (
     const surfaceScalarField& faceFlux,
     const volScalarField& vf,
-    const Limiter& lim
+    const Limiter& lim,
+    const volVectorField& gradc
 )
 {
     const fvMesh& mesh = vf.mesh();
-
-    tmp<volVectorField> tgradc(fvc::grad(vf));
-    const volVectorField& gradc = tgradc();
 
     const surfaceScalarField& CDweights = mesh.surfaceInterpolation::weights();
     const labelUList& own = mesh.owner();
@@ -153,6 +153,20 @@ tmp<surfaceScalarField> limitedFaceValues
 
     return tvff;
 }
+
+//- The face values with the gradient fvc::grad(vf)
+template<class Limiter>
+tmp<surfaceScalarField> limitedFaceValues
+(
+    const surfaceScalarField& faceFlux,
+    const volScalarField& vf,
+    const Limiter& lim
+)
+{
+    const tmp<volVectorField> tgradc(fvc::grad(vf));
+    return limitedFaceValues(faceFlux, vf, lim, tgradc());
+}
+
 
 } // End namespace Foam
 

@@ -213,16 +213,19 @@ void Foam::segregationFluxes::pairwiseSegregation::addFluxes
     const bool fusedVanLeer = (scheme_ == "vanLeer");
     IStringStream noCoeffs("");
     const vanLeerLimiter<NVDTVD> vanLeer(noCoeffs);
+    // The fused loops take the share's gradient from shareGrad (the
+    // cached field that the scheme's fvc::grad returns, without the
+    // cache's lookup)
     auto below = [&](const volScalarField& ci)
     {
         return fusedVanLeer
-          ? limitedFaceValues(up, ci, vanLeer)
+          ? limitedFaceValues(up, ci, vanLeer, shareGrad(ci)())
           : fromBelow().interpolate(ci);
     };
     auto above = [&](const volScalarField& ci)
     {
         return fusedVanLeer
-          ? limitedFaceValues(down, ci, vanLeer)
+          ? limitedFaceValues(down, ci, vanLeer, shareGrad(ci)())
           : fromAbove().interpolate(ci);
     };
 
@@ -238,7 +241,8 @@ void Foam::segregationFluxes::pairwiseSegregation::addFluxes
             if (!cBelow.set(a))
             {
                 // The share's gradient (cached), for the scheme's limiter
-                if (needGrad)
+                // (the fused loops get it themselves)
+                if (needGrad && !fusedVanLeer)
                 {
                     shareGrad(c[a]);
                 }
@@ -246,7 +250,7 @@ void Foam::segregationFluxes::pairwiseSegregation::addFluxes
             }
             if (!cAbove.set(b))
             {
-                if (needGrad)
+                if (needGrad && !fusedVanLeer)
                 {
                     shareGrad(c[b]);
                 }

@@ -514,6 +514,15 @@ Foam::tmp<Foam::volVectorField> Foam::segregationFlux::shareGrad
     volVectorField* pg =
         mesh.objectRegistry::getObjectPtr<volVectorField>(name);
 
+    // Stored and up to date with c: the gradient gradScheme::grad returns,
+    // without the cache's lookup (a regular expression match per call);
+    // had the cache been switched off since, the gradient computed afresh
+    // would be the same bits
+    if (pg && !mesh.changing() && pg->upToDate(c))
+    {
+        return *pg;
+    }
+
     if (!mesh.cache(name) || mesh.changing())
     {
         if (pg && pg->ownedByRegistry())
