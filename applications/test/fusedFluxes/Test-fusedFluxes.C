@@ -57,6 +57,7 @@ Usage
 #include "segregationFlux.H"
 #include "granularSpeciesTransport.H"
 #include "Random.H"
+#include "differingFaces.H"
 
 #include <cstring>
 
@@ -123,38 +124,6 @@ int main(int argc, char *argv[])
     );
     tseg->correct();
 
-    auto nDiffering = []
-    (
-        const surfaceScalarField& x,
-        const surfaceScalarField& y
-    )
-    {
-        // Bits, and the flux orientation (an unoriented flux would stop
-        // the next oriented operation)
-        label n =
-            (x.oriented().oriented() == y.oriented().oriented()) ? 0 : 1;
-        forAll(x, facei)
-        {
-            if (std::memcmp(&x[facei], &y[facei], sizeof(scalar)))
-            {
-                ++n;
-            }
-        }
-        forAll(x.boundaryField(), patchi)
-        {
-            const scalarField& a = x.boundaryField()[patchi];
-            const scalarField& b = y.boundaryField()[patchi];
-            forAll(a, j)
-            {
-                if (std::memcmp(&a[j], &b[j], sizeof(scalar)))
-                {
-                    ++n;
-                }
-            }
-        }
-        return returnReduce(n, sumOp<label>());
-    };
-
     // The reference: eq. (4b) as the field expressions of OpenFOAM
     const dictionary& coeffs = segDict.subDict("shearInducedCoeffs");
     const dimensionedScalar U0
@@ -195,7 +164,7 @@ int main(int argc, char *argv[])
             dimArea/dimTime,
             coeffs.subDict("eta").get<scalar>(mixture.names()[i])
         );
-        nDrift += nDiffering(tseg->phiDrift(i), eta*dirFlux);
+        nDrift += differingFaces(tseg->phiDrift(i), eta*dirFlux);
     }
 
     // netOutflow against fvc::surfaceIntegrate

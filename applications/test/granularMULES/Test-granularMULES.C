@@ -59,43 +59,10 @@ Usage
 #include "Random.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
+#include "differingFaces.H"
 
-#include <cstring>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-//- Faces (internal and patch) on which the two fluxes differ in any bit
-static Foam::label nDiffering
-(
-    const Foam::surfaceScalarField& a,
-    const Foam::surfaceScalarField& b
-)
-{
-    using namespace Foam;
-
-    label n = 0;
-    forAll(a, facei)
-    {
-        if (std::memcmp(&a[facei], &b[facei], sizeof(scalar)) != 0)
-        {
-            ++n;
-        }
-    }
-    forAll(a.boundaryField(), patchi)
-    {
-        const scalarField& ap = a.boundaryField()[patchi];
-        const scalarField& bp = b.boundaryField()[patchi];
-        forAll(ap, j)
-        {
-            if (std::memcmp(&ap[j], &bp[j], sizeof(scalar)) != 0)
-            {
-                ++n;
-            }
-        }
-    }
-    return returnReduce(n, sumOp<label>());
-}
-
 
 int main(int argc, char *argv[])
 {
@@ -168,6 +135,7 @@ int main(int argc, char *argv[])
         mesh,
         dimensionedScalar(dimVolume/dimTime, Zero)
     );
+    phi.setOriented();  // a flux, as the solver's phi
     {
         const labelUList& own = mesh.owner();
         const labelUList& nei = mesh.neighbour();
@@ -248,7 +216,7 @@ int main(int argc, char *argv[])
             psi.oldTime().primitiveFieldRef() = psi0;
         }
 
-        nDiffer += nDiffering(phiOF, phiGranular);
+        nDiffer += differingFaces(phiOF, phiGranular);
 
         if (returnCorr)
         {

@@ -52,10 +52,10 @@ Usage
 #include "NVDTVD.H"
 #include "vanLeer.H"
 #include "Random.H"
+#include "differingFaces.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
 
-#include <cstring>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -110,6 +110,7 @@ int main(int argc, char *argv[])
         mesh,
         dimensionedScalar(dimVolume/dimTime, Zero)
     );
+    phi.setOriented();  // a flux, as the solver's phi
     forAll(phi, facei)
     {
         phi[facei] = 2*rnd.sample01<scalar>() - 1;
@@ -149,37 +150,8 @@ int main(int argc, char *argv[])
         )().interpolate(psi)
     );
 
-    auto nDiffering = []
-    (
-        const surfaceScalarField& x,
-        const surfaceScalarField& y
-    )
-    {
-        label n = 0;
-        forAll(x, facei)
-        {
-            if (std::memcmp(&x[facei], &y[facei], sizeof(scalar)))
-            {
-                ++n;
-            }
-        }
-        forAll(x.boundaryField(), patchi)
-        {
-            const scalarField& a = x.boundaryField()[patchi];
-            const scalarField& b = y.boundaryField()[patchi];
-            forAll(a, j)
-            {
-                if (std::memcmp(&a[j], &b[j], sizeof(scalar)))
-                {
-                    ++n;
-                }
-            }
-        }
-        return returnReduce(n, sumOp<label>());
-    };
-
-    const label nFlux = nDiffering(fused, reference);
-    const label nVanLeer = nDiffering(fusedVanLeer, referenceVanLeer);
+    const label nFlux = differingFaces(fused, reference);
+    const label nVanLeer = differingFaces(fusedVanLeer, referenceVanLeer);
     const label n = nFlux + nVanLeer;
 
     Info<< "scheme " << mesh.divScheme(scheme) << nl

@@ -32,6 +32,48 @@ namespace Foam
 namespace packingLimiter
 {
 
+//- One patch's face limiters of a species: on a coupled patch the smaller
+//- of the donor's outflow and the acceptor's inflow limiter from both
+//- sides, elsewhere the owner's outflow limiter for an outflow (1 for an
+//- inflow)
+static void patchLimiters
+(
+    const fvsPatchScalarField& Fp,
+    const volScalarField& lamOut,
+    const volScalarField& lamIn,
+    const label patchi,
+    scalarField& lp
+)
+{
+    const fvPatch& p = lamIn.mesh().boundary()[patchi];
+
+    if (p.coupled())
+    {
+        const fvPatchScalarField& loB = lamOut.boundaryField()[patchi];
+        const fvPatchScalarField& liB = lamIn.boundaryField()[patchi];
+        const scalarField loP(loB.patchInternalField());
+        const scalarField loN(loB.patchNeighbourField());
+        const scalarField liP(liB.patchInternalField());
+        const scalarField liN(liB.patchNeighbourField());
+
+        forAll(lp, j)
+        {
+            lp[j] = (Fp[j] > 0) ? min(loP[j], liN[j]) : min(loN[j], liP[j]);
+        }
+    }
+    else
+    {
+        const labelUList& fc = p.faceCells();
+        const scalarField& lo = lamOut.primitiveField();
+
+        forAll(lp, j)
+        {
+            lp[j] = (Fp[j] > 0) ? lo[fc[j]] : 1.0;
+        }
+    }
+}
+
+
 //- Face limiters per species on the internal faces (lamI) and the patch
 //- faces (lamB): the donor's outflow limiter, the acceptor's inflow limiter
 static void faceLimiters
@@ -69,36 +111,11 @@ static void faceLimiters
 
         forAll(mesh.boundary(), patchi)
         {
-            const fvsPatchScalarField& Fp = F[i].boundaryField()[patchi];
-            scalarField& lp = lamB[i][patchi];
-
-            if (mesh.boundary()[patchi].coupled())
-            {
-                const fvPatchScalarField& loB =
-                    lamOut[i].boundaryField()[patchi];
-                const fvPatchScalarField& liB = lamIn.boundaryField()[patchi];
-                const scalarField loP(loB.patchInternalField());
-                const scalarField loN(loB.patchNeighbourField());
-                const scalarField liP(liB.patchInternalField());
-                const scalarField liN(liB.patchNeighbourField());
-
-                forAll(lp, j)
-                {
-                    lp[j] =
-                        (Fp[j] > 0)
-                      ? min(loP[j], liN[j])
-                      : min(loN[j], liP[j]);
-                }
-            }
-            else
-            {
-                const labelUList& fc = mesh.boundary()[patchi].faceCells();
-
-                forAll(lp, j)
-                {
-                    lp[j] = (Fp[j] > 0) ? lamOut[i][fc[j]] : 1.0;
-                }
-            }
+            patchLimiters
+            (
+                F[i].boundaryField()[patchi], lamOut[i], lamIn, patchi,
+                lamB[i][patchi]
+            );
         }
     }
 }
@@ -167,31 +184,7 @@ static void limitAndBalance
             const labelUList& fc = mesh.boundary()[patchi].faceCells();
             scalarField& lp = lamB[i][patchi];
 
-            if (mesh.boundary()[patchi].coupled())
-            {
-                const fvPatchScalarField& loB =
-                    lamOut[i].boundaryField()[patchi];
-                const fvPatchScalarField& liB = lamIn.boundaryField()[patchi];
-                const scalarField loP(loB.patchInternalField());
-                const scalarField loN(loB.patchNeighbourField());
-                const scalarField liP(liB.patchInternalField());
-                const scalarField liN(liB.patchNeighbourField());
-
-                forAll(lp, j)
-                {
-                    lp[j] =
-                        (Fp[j] > 0)
-                      ? min(loP[j], liN[j])
-                      : min(loN[j], liP[j]);
-                }
-            }
-            else
-            {
-                forAll(lp, j)
-                {
-                    lp[j] = (Fp[j] > 0) ? lo[fc[j]] : 1.0;
-                }
-            }
+            patchLimiters(Fp, lamOut[i], lamIn, patchi, lp);
 
             forAll(fc, j)
             {
