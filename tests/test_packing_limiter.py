@@ -59,6 +59,8 @@ def _limiter(case: Case, *args: str) -> dict[str, float]:
     proc = case.run("Test-packingLimiter", *args, log="log.limiter")
     keys = ("nLimited", "strict", "minFi", "maxExcess", "maxGainAboveCap",
             "massError", "badFluxes")
+    if "-compareFull" in args:
+        keys += ("fullDiffering", "fullSameResult")
     out = dict(re.findall(r"^(\w+) (\S+)$", proc.stdout, re.M))
     return {k: float(out[k]) for k in keys}
 
@@ -112,3 +114,22 @@ def test_limiter_checks_fail_without_the_limiter(limiter_meshes):
                     log="log.noLimit", check=False)
     assert proc.returncode != 0
     assert "Expected 0 <= f_i" in proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize("kind", ["hex", "poly"])
+@pytest.mark.parametrize("amplitude,n_iter", [(0.3, 200), (3, 200), (30, 5)])
+def test_limiter_active_set_same_bits(limiter_meshes, kind, amplitude,
+                                      n_iter):
+    """The iterations on the active set (only the cells next to a changed
+    inflow limiter balanced anew) give every limited flux bit for bit as
+    a pass over all faces in every iteration (-compareFull), converged or
+    through the strict fallback.  Leaving out the face neighbours of the
+    changed cells makes 170-4425 fluxes differ on these meshes."""
+    r = _limiter(limiter_meshes[kind], "-amplitude", str(amplitude),
+                 "-seed", "3", "-species", "2", "-nIter", str(n_iter),
+                 "-compareFull")
+    print(r)
+    assert r["nLimited"] > 0
+    assert r["fullDiffering"] == 0
+    assert r["fullSameResult"] == 1
+    assert r["maxExcess"] <= 1e-12 and r["minFi"] >= -1e-15

@@ -47,9 +47,15 @@ Description
     -noLimit applies the raw fluxes: a negative control, the checks must
     then fail.
 
+    -compareFull limits the same fluxes a second time with the full face
+    pass in every iteration (packingLimiter::control::activeSet false) and
+    prints the number of face fluxes whose bits differ (fullDiffering) and
+    whether the two results agree (fullSameResult): the active set must
+    change no bit.
+
 Usage
     Test-packingLimiter [-species 3] [-amplitude 5] [-fMax 0.6] [-nIter 20]
-        [-seed 1] [-inactive] [-noLimit]
+        [-seed 1] [-inactive] [-noLimit] [-compareFull]
 
 \*---------------------------------------------------------------------------*/
 
@@ -68,6 +74,11 @@ int main(int argc, char *argv[])
     argList::addOption("nIter", "label", "limiter iterations (20)");
     argList::addOption("seed", "label", "random seed (1)");
     argList::addBoolOption("inactive", "the last species is inactive");
+    argList::addBoolOption
+    (
+        "compareFull",
+        "compare with the full face pass in every iteration, bit for bit"
+    );
     argList::addBoolOption
     (
         "noLimit",
@@ -175,6 +186,42 @@ int main(int argc, char *argv[])
     if (!args.found("noLimit"))
     {
         res = packingLimiter::limit(fs, f, fMax, F, deltaT, active, ctrl);
+    }
+
+    if (args.found("compareFull"))
+    {
+        PtrList<surfaceScalarField> Ffull(F0.clone());
+        packingLimiter::control full(ctrl);
+        full.activeSet = false;
+        const packingLimiter::result r =
+            packingLimiter::limit(fs, f, fMax, Ffull, deltaT, active, full);
+
+        label nDiffer = 0;
+        forAll(F, i)
+        {
+            forAll(F[i], facei)
+            {
+                if (F[i][facei] != Ffull[i][facei])
+                {
+                    ++nDiffer;
+                }
+            }
+            forAll(F[i].boundaryField(), patchi)
+            {
+                const scalarField& a = F[i].boundaryField()[patchi];
+                const scalarField& b = Ffull[i].boundaryField()[patchi];
+                forAll(a, j)
+                {
+                    if (a[j] != b[j])
+                    {
+                        ++nDiffer;
+                    }
+                }
+            }
+        }
+        Info<< "fullDiffering " << nDiffer << nl
+            << "fullSameResult "
+            << (r.nLimited == res.nLimited && r.strict == res.strict) << nl;
     }
 
     // Apply and check

@@ -206,6 +206,141 @@ static void limitAndBalance
 }
 
 
+//- The face limiters and the solids in- and outflow over deltaT of the
+//- given cells only (limitAndBalance's sums for these cells, bit for bit:
+//- each cell's faces are visited species by species in ascending face
+//- order, the order of limitAndBalance's face loop, so every sum adds the
+//- same terms in the same order).  The coupled patches' face limiters are
+//- evaluated anew (the neighbours' inflow limiters may have changed);
+//- the other patches' are those of the first pass (they do not depend on
+//- the inflow limiter)
+static void rebalance
+(
+    const PtrList<surfaceScalarField>& F,
+    const boolList& active,
+    const PtrList<volScalarField>& lamOut,
+    const volScalarField& lamIn,
+    const scalar deltaT,
+    const labelUList& cells,
+    PtrList<scalarField>& lamI,
+    PtrList<FieldField<Field, scalar>>& lamB,
+    scalarField& in,
+    scalarField& out
+)
+{
+    const fvMesh& mesh = lamIn.mesh();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const label nInternal = mesh.nInternalFaces();
+    const labelList& patchID = mesh.boundaryMesh().patchID();
+    const cellList& cellFaces = mesh.cells();
+    const scalarField& li = lamIn.primitiveField();
+
+    forAll(F, i)
+    {
+        if (!active[i])
+        {
+            continue;
+        }
+        forAll(mesh.boundary(), patchi)
+        {
+            if (mesh.boundary()[patchi].coupled())
+            {
+                patchLimiters
+                (
+                    F[i].boundaryField()[patchi], lamOut[i], lamIn, patchi,
+                    lamB[i][patchi]
+                );
+            }
+        }
+    }
+
+    DynamicList<label> faces(32);
+
+    for (const label celli : cells)
+    {
+        faces = cellFaces[celli];
+        std::sort(faces.begin(), faces.end());
+
+        scalar inC = 0;
+        scalar outC = 0;
+
+        forAll(F, i)
+        {
+            if (!active[i])
+            {
+                continue;
+            }
+            const scalarField& Fi = F[i];
+            const scalarField& lo = lamOut[i].primitiveField();
+            scalarField& lf = lamI[i];
+
+            for (const label facei : faces)
+            {
+                if (facei < nInternal)
+                {
+                    const scalar Ff = Fi[facei];
+                    const label o = own[facei];
+                    const label n = nei[facei];
+
+                    if (Ff > 0)
+                    {
+                        const scalar l = min(lo[o], li[n]);
+                        lf[facei] = l;
+                        if (o == celli)
+                        {
+                            outC += l*Ff;
+                        }
+                        else
+                        {
+                            inC += l*Ff;
+                        }
+                    }
+                    else
+                    {
+                        const scalar l = min(lo[n], li[o]);
+                        lf[facei] = l;
+                        if (n == celli)
+                        {
+                            outC -= l*Ff;
+                        }
+                        else
+                        {
+                            inC -= l*Ff;
+                        }
+                    }
+                }
+                else
+                {
+                    const label patchi = patchID[facei - nInternal];
+                    const fvPatch& p = mesh.boundary()[patchi];
+
+                    // An empty patch has no fv faces
+                    if (p.size())
+                    {
+                        const label j = facei - p.start();
+                        const scalar Fp = F[i].boundaryField()[patchi][j];
+                        const scalar lp = lamB[i][patchi][j];
+
+                        if (Fp > 0)
+                        {
+                            outC += lp*Fp;
+                        }
+                        else
+                        {
+                            inC -= lp*Fp;
+                        }
+                    }
+                }
+            }
+        }
+
+        in[celli] = inC*deltaT;
+        out[celli] = outC*deltaT;
+    }
+}
+
+
 //- Solids in- and outflow per cell over deltaT [m3] of the unlimited
 //- fluxes (the face limiters all 1: bitwise the same sums as
 //- limitAndBalance's then, 1*F being F)
@@ -389,14 +524,16 @@ static bool anyCoupled(const fvMesh& mesh)
 Foam::packingLimiter::control::control()
 :
     nIter(20),
-    tolerance(1e-12)
+    tolerance(1e-12),
+    activeSet(true)
 {}
 
 
 Foam::packingLimiter::control::control(const dictionary& dict)
 :
     nIter(dict.getOrDefault<label>("nDriftLimiterIter", 20)),
-    tolerance(1e-12)
+    tolerance(1e-12),
+    activeSet(true)
 {
     if (nIter < 0)
     {
@@ -540,19 +677,82 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
     result res;
     bool converged = false;
 
-    for (label iter = 0; iter <= ctrl.nIter; ++iter)
-    {
-        limitAndBalance(F, active, lamOut, lamIn, deltaT, lamI, lamB, in, out);
+    // The cells over the cap, and (active set) the cells whose balance is
+    // computed anew in the next iteration: those whose inflow limiter
+    // changed, their face neighbours and the cells of coupled patches.
+    // The other cells keep their face limiters and balance, and so
+    // whether they are over the cap
+    DynamicList<label> violated;
+    DynamicList<label> changed;
+    DynamicList<label> dirty;
+    labelList stamp(ctrl.activeSet ? nCells : 0, -1);
 
-        label nViolated = 0;
-        forAll(li, celli)
+    labelList coupledCells;
+    if (ctrl.activeSet && coupled)
+    {
+        DynamicList<label> cc;
+        forAll(mesh.boundary(), patchi)
         {
-            if (overCap(f[celli], V[celli], in[celli], out[celli], fMax, tol))
+            if (mesh.boundary()[patchi].coupled())
             {
-                ++nViolated;
+                cc.append(mesh.boundary()[patchi].faceCells());
             }
         }
-        reduce(nViolated, sumOp<label>());
+        coupledCells.transfer(cc);
+    }
+
+    for (label iter = 0; iter <= ctrl.nIter; ++iter)
+    {
+        if (iter == 0 || !ctrl.activeSet)
+        {
+            limitAndBalance
+            (
+                F, active, lamOut, lamIn, deltaT, lamI, lamB, in, out
+            );
+
+            violated.clear();
+            forAll(li, celli)
+            {
+                if
+                (
+                    overCap(f[celli], V[celli], in[celli], out[celli], fMax, tol)
+                )
+                {
+                    violated.append(celli);
+                }
+            }
+        }
+        else
+        {
+            rebalance
+            (
+                F, active, lamOut, lamIn, deltaT, dirty, lamI, lamB, in, out
+            );
+
+            // Still over the cap: the cells not balanced anew as they were,
+            // the others as their new balance says
+            label n = 0;
+            forAll(violated, k)
+            {
+                if (stamp[violated[k]] != iter)
+                {
+                    violated[n++] = violated[k];
+                }
+            }
+            violated.resize(n);
+            for (const label celli : dirty)
+            {
+                if
+                (
+                    overCap(f[celli], V[celli], in[celli], out[celli], fMax, tol)
+                )
+                {
+                    violated.append(celli);
+                }
+            }
+        }
+
+        const label nViolated = returnReduce(violated.size(), sumOp<label>());
 
         if (nViolated == 0)
         {
@@ -567,40 +767,78 @@ Foam::packingLimiter::result Foam::packingLimiter::limit
             break;
         }
 
-        forAll(li, celli)
+        changed.clear();
+        for (const label celli : violated)
         {
-            if (overCap(f[celli], V[celli], in[celli], out[celli], fMax, tol))
-            {
-                // A cell already above the cap (by the continuity error of
-                // phi in the upwind step) may not gain, but is not a
-                // violation of this limiter
-                const scalar room =
-                    max((fMax - f[celli])*V[celli], scalar(0))
-                  + out[celli];
+            // A cell already above the cap (by the continuity error of
+            // phi in the upwind step) may not gain, but is not a
+            // violation of this limiter
+            const scalar room =
+                max((fMax - f[celli])*V[celli], scalar(0))
+              + out[celli];
 
-                // Scale the limiter by room/(inflow with the current face
-                // limiters): a face takes min(donor's, acceptor's), so the
-                // inflow falls by at most this ratio and the limiter
-                // compounds over the iterations until it acts below the
-                // donors' (scaling on the donors' limited inflow instead
-                // makes no progress once every donor is limited more than
-                // the acceptor).  in > room here, so the ratio is < 1; cut
-                // 1e-6 deeper than the exact ratio so that flow through a
-                // packed cell (inflow = outflow) settles in a few
-                // iterations instead of creeping towards the limit
-                if (in[celli] > room)
+            // Scale the limiter by room/(inflow with the current face
+            // limiters): a face takes min(donor's, acceptor's), so the
+            // inflow falls by at most this ratio and the limiter
+            // compounds over the iterations until it acts below the
+            // donors' (scaling on the donors' limited inflow instead
+            // makes no progress once every donor is limited more than
+            // the acceptor).  in > room here, so the ratio is < 1; cut
+            // 1e-6 deeper than the exact ratio so that flow through a
+            // packed cell (inflow = outflow) settles in a few
+            // iterations instead of creeping towards the limit
+            if (in[celli] > room)
+            {
+                const scalar l = min
+                (
+                    li[celli],
+                    (1 - 1e-6)*li[celli]*room/in[celli]
+                );
+                if (l != li[celli])
                 {
-                    li[celli] = min
-                    (
-                        li[celli],
-                        (1 - 1e-6)*li[celli]*room/in[celli]
-                    );
+                    li[celli] = l;
+                    changed.append(celli);
                 }
             }
         }
         if (coupled)
         {
             lamIn.correctBoundaryConditions();
+        }
+
+        if (ctrl.activeSet)
+        {
+            // Balanced anew in the next iteration (stamped with it)
+            const label next = iter + 1;
+            dirty.clear();
+            const auto add = [&](const label celli)
+            {
+                if (stamp[celli] != next)
+                {
+                    stamp[celli] = next;
+                    dirty.append(celli);
+                }
+            };
+            const labelUList& own = mesh.owner();
+            const labelUList& nei = mesh.neighbour();
+            const label nInternal = mesh.nInternalFaces();
+            const cellList& cellFaces = mesh.cells();
+
+            for (const label celli : changed)
+            {
+                add(celli);
+                for (const label facei : cellFaces[celli])
+                {
+                    if (facei < nInternal)
+                    {
+                        add(own[facei] == celli ? nei[facei] : own[facei]);
+                    }
+                }
+            }
+            for (const label celli : coupledCells)
+            {
+                add(celli);
+            }
         }
     }
 

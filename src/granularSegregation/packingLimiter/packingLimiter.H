@@ -48,6 +48,15 @@ Description
       limiter scaled on the raw (unlimited) inflow with the outflow not
       counted, which always holds the bound.
 
+    The iterations after the first work on an active set: a face's limiter
+    changes only with its acceptor's inflow limiter, so only the cells
+    whose inflow limiter changed and their face neighbours (and the cells
+    of coupled patches, whose neighbours' limiters are not known locally)
+    are balanced anew, each summing its faces in the order of the full
+    face loop.  The result is the same bits as a pass over every face in
+    each iteration, at a cost that follows the packed zone, not the mesh
+    (bench/optimisations.md).
+
     If no species' outflow limiter is below 1 and no cell goes over the cap
     with the raw fluxes, the fluxes are returned as they are: what the
     first iteration gives then, without its face fields.
@@ -100,6 +109,13 @@ struct control
 
     //- Allowed excess of a cell's solids over the cap, per cell volume
     scalar tolerance;
+
+    //- Iterate on the active set: after the first pass over all faces,
+    //- balance anew only the cells next to a changed inflow limiter (and
+    //- the cells of coupled patches).  The same bits as passing over every
+    //- face in every iteration (false: kept as the reference for
+    //- Test-packingLimiter -compareFull)
+    bool activeSet;
 
     //- Default controls
     control();
