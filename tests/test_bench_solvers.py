@@ -60,5 +60,7 @@ def test_variant_reads(tmp_path, variant):
     if variant.startswith("pcg"):
         assert _entry(case, "solvers/p_rgh/preconditioner/nVcycles", check=False) == \
             ("1" if "V1" in variant else None)
+        assert _entry(case, "solvers/p_rgh/preconditioner/agglomerator", check=False) == \
+            ("algebraicPair" if "Alg" in variant else None)
     assert _entry(case, 'solvers/"U.*"/solver') == \
         {"pcgGamgUsgs": "smoothSolver", "pcgGamgUgamg": "GAMG"}.get(variant, "PBiCGStab")

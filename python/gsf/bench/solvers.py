@@ -146,6 +146,17 @@ VARIANTS: dict[str, tuple[str, str]] = {
                          + _U_PBICG7,
                          "pcgGamgU7V1 and pcgGamgU7Loose together: one V-cycle per "
                          "preconditioning, relTol 0.05 in the first two correctors"),
+    "pcgGamgU7Alg": (_p(_PCG_GAMG.replace("smoother        DIC;",
+                                          "smoother        DIC;\n            agglomerator    algebraicPair;"))
+                     + _U_PBICG7,
+                     "pcgGamgU7 with the GAMG V-cycle agglomerated on the p_rgh matrix's "
+                     "coefficients (agglomerator algebraicPair; faceAreaPair, the default, "
+                     "pairs cells by face area)"),
+    "pcgGamgU7AlgLoose": (_p(_PCG_GAMG.replace("smoother        DIC;",
+                                               "smoother        DIC;\n            agglomerator    algebraicPair;")
+                              .replace("relTol          0.01;", "relTol          0.05;"))
+                          + _U_PBICG7,
+                          "pcgGamgU7Alg and pcgGamgU7Loose together"),
     "pcgGamgUpbicgGamg7": (_p(_PCG_GAMG) + _U_PBICG_GAMG7,
                            "pcgGamgU7 with U preconditioned by a GAMG V-cycle "
                            "(GaussSeidel smoother)"),
