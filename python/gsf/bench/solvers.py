@@ -165,7 +165,7 @@ VARIANTS: dict[str, tuple[str, str]] = {
 }
 
 # The variant tutorials/hopper3D/system/fvSolution has (tests/test_bench_solvers.py)
-TUTORIAL_DEFAULT = "pcgGamgU7+renumbered"
+TUTORIAL_DEFAULT = "pcgGamgU7Alg+renumbered"
 
 _BLOCK = re.compile(r"\n    p_rgh\n    \{.*?\n    \"U\.\*\"\n    \{.*?\n    \}\n", re.S)
 
