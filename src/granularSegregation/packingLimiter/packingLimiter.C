@@ -33,6 +33,42 @@ namespace Foam
 namespace packingLimiter
 {
 
+//- A face's limiter: the smaller of its donor's outflow limiter and its
+//- acceptor's inflow limiter (the owner o donates a positive flux Ff)
+static inline scalar faceLimiter
+(
+    const scalar Ff,
+    const scalarField& lo,
+    const scalarField& li,
+    const label o,
+    const label n
+)
+{
+    return (Ff > 0) ? min(lo[o], li[n]) : min(lo[n], li[o]);
+}
+
+
+//- A boundary face's limited flux lp*Fp added to its cell's outflow (Fp
+//- out of the cell) or inflow
+static inline void addPatchFlux
+(
+    const scalar Fp,
+    const scalar lp,
+    scalar& in,
+    scalar& out
+)
+{
+    if (Fp > 0)
+    {
+        out += lp*Fp;
+    }
+    else
+    {
+        in -= lp*Fp;
+    }
+}
+
+
 //- One patch's face limiters of a species: on a coupled patch the smaller
 //- of the donor's outflow and the acceptor's inflow limiter from both
 //- sides, elsewhere the owner's outflow limiter for an outflow (1 for an
@@ -104,10 +140,7 @@ static void faceLimiters
 
         forAll(own, facei)
         {
-            lf[facei] =
-                (Fi[facei] > 0)
-              ? min(lo[own[facei]], li[nei[facei]])
-              : min(lo[nei[facei]], li[own[facei]]);
+            lf[facei] = faceLimiter(Fi[facei], lo, li, own[facei], nei[facei]);
         }
 
         forAll(mesh.boundary(), patchi)
@@ -163,17 +196,16 @@ static void limitAndBalance
             const label o = own[facei];
             const label n = nei[facei];
 
+            const scalar l = faceLimiter(Ff, lo, li, o, n);
+            lf[facei] = l;
+
             if (Ff > 0)
             {
-                const scalar l = min(lo[o], li[n]);
-                lf[facei] = l;
                 out[o] += l*Ff;
                 in[n] += l*Ff;
             }
             else
             {
-                const scalar l = min(lo[n], li[o]);
-                lf[facei] = l;
                 out[n] -= l*Ff;
                 in[o] -= l*Ff;
             }
@@ -189,14 +221,7 @@ static void limitAndBalance
 
             forAll(fc, j)
             {
-                if (Fp[j] > 0)
-                {
-                    out[fc[j]] += lp[j]*Fp[j];
-                }
-                else
-                {
-                    in[fc[j]] -= lp[j]*Fp[j];
-                }
+                addPatchFlux(Fp[j], lp[j], in[fc[j]], out[fc[j]]);
             }
         }
     }
@@ -282,32 +307,19 @@ static void rebalance
                     const scalar Ff = Fi[facei];
                     const label o = own[facei];
                     const label n = nei[facei];
+                    const scalar l = faceLimiter(Ff, lo, li, o, n);
+                    lf[facei] = l;
 
-                    if (Ff > 0)
+                    // l*|Ff| is -(l*Ff) for Ff <= 0 exactly: the same
+                    // sums as limitAndBalance's -= l*Ff
+                    const scalar q = l*mag(Ff);
+                    if (((Ff > 0) ? o : n) == celli)
                     {
-                        const scalar l = min(lo[o], li[n]);
-                        lf[facei] = l;
-                        if (o == celli)
-                        {
-                            outC += l*Ff;
-                        }
-                        else
-                        {
-                            inC += l*Ff;
-                        }
+                        outC += q;
                     }
                     else
                     {
-                        const scalar l = min(lo[n], li[o]);
-                        lf[facei] = l;
-                        if (n == celli)
-                        {
-                            outC -= l*Ff;
-                        }
-                        else
-                        {
-                            inC -= l*Ff;
-                        }
+                        inC += q;
                     }
                 }
                 else
@@ -319,17 +331,13 @@ static void rebalance
                     if (p.size())
                     {
                         const label j = facei - p.start();
-                        const scalar Fp = F[i].boundaryField()[patchi][j];
-                        const scalar lp = lamB[i][patchi][j];
-
-                        if (Fp > 0)
-                        {
-                            outC += lp*Fp;
-                        }
-                        else
-                        {
-                            inC -= lp*Fp;
-                        }
+                        addPatchFlux
+                        (
+                            F[i].boundaryField()[patchi][j],
+                            lamB[i][patchi][j],
+                            inC,
+                            outC
+                        );
                     }
                 }
             }
