@@ -111,6 +111,24 @@ _GAMG_DICGS = """        solver          GAMG;
         relTol          0.01;
 """
 
+
+def _loose(body: str) -> str:
+    """relTol 0.05 instead of 0.01 in the first two correctors."""
+    return body.replace("relTol          0.01;", "relTol          0.05;")
+
+
+def _v1(body: str) -> str:
+    """One V-cycle per preconditioning (GAMGPreconditioner's default: 2)."""
+    return body.replace("relTol          0;\n        }",
+                        "relTol          0;\n            nVcycles        1;\n        }")
+
+
+def _alg(body: str) -> str:
+    """The GAMG V-cycle agglomerated on the matrix coefficients."""
+    return body.replace("smoother        DIC;",
+                        "smoother        DIC;\n            agglomerator    algebraicPair;")
+
+
 VARIANTS: dict[str, tuple[str, str]] = {
     # name: (fvSolution text of p_rgh, p_rghFinal and U, description)
     "baseline": (_p(_GAMG) + _U_PBICG,
@@ -125,36 +143,30 @@ VARIANTS: dict[str, tuple[str, str]] = {
                   "level, mergeLevels 1"),
     "pcgGamgUsgs": (_p(_PCG_GAMG) + _U_SGS,
                     "pcgGamg, U with smoothSolver symGaussSeidel 1e-9"),
-    "pcgGamgLoose": (_p(_PCG_GAMG.replace("relTol          0.01;", "relTol          0.05;"))
+    "pcgGamgLoose": (_p(_loose(_PCG_GAMG))
                      + _U_PBICG,
                      "pcgGamg with relTol 0.05 in the first two correctors "
                      "(final corrector unchanged: 1e-10 absolute)"),
     "pcgGamgU7": (_p(_PCG_GAMG) + _U_PBICG7,
                   "pcgGamg, U PBiCGStab DILU with tolerance 1e-7 (normalised residual)"),
-    "pcgGamgU7V1": (_p(_PCG_GAMG.replace("relTol          0;\n        }",
-                                         "relTol          0;\n            nVcycles        1;\n        }"))
+    "pcgGamgU7V1": (_p(_v1(_PCG_GAMG))
                     + _U_PBICG7,
                     "pcgGamgU7 with one V-cycle per preconditioning (GAMGPreconditioner's "
                     "default: 2)"),
-    "pcgGamgU7Loose": (_p(_PCG_GAMG.replace("relTol          0.01;", "relTol          0.05;"))
+    "pcgGamgU7Loose": (_p(_loose(_PCG_GAMG))
                        + _U_PBICG7,
                        "pcgGamgU7 with relTol 0.05 in the first two correctors (final "
                        "corrector unchanged: 1e-10 absolute)"),
-    "pcgGamgU7V1Loose": (_p(_PCG_GAMG.replace("relTol          0;\n        }",
-                                              "relTol          0;\n            nVcycles        1;\n        }")
-                             .replace("relTol          0.01;", "relTol          0.05;"))
+    "pcgGamgU7V1Loose": (_p(_loose(_v1(_PCG_GAMG)))
                          + _U_PBICG7,
                          "pcgGamgU7V1 and pcgGamgU7Loose together: one V-cycle per "
                          "preconditioning, relTol 0.05 in the first two correctors"),
-    "pcgGamgU7Alg": (_p(_PCG_GAMG.replace("smoother        DIC;",
-                                          "smoother        DIC;\n            agglomerator    algebraicPair;"))
+    "pcgGamgU7Alg": (_p(_alg(_PCG_GAMG))
                      + _U_PBICG7,
                      "pcgGamgU7 with the GAMG V-cycle agglomerated on the p_rgh matrix's "
                      "coefficients (agglomerator algebraicPair; faceAreaPair, the default, "
                      "pairs cells by face area)"),
-    "pcgGamgU7AlgLoose": (_p(_PCG_GAMG.replace("smoother        DIC;",
-                                               "smoother        DIC;\n            agglomerator    algebraicPair;")
-                              .replace("relTol          0.01;", "relTol          0.05;"))
+    "pcgGamgU7AlgLoose": (_p(_loose(_alg(_PCG_GAMG)))
                           + _U_PBICG7,
                           "pcgGamgU7Alg and pcgGamgU7Loose together"),
     "pcgGamgUpbicgGamg7": (_p(_PCG_GAMG) + _U_PBICG_GAMG7,
