@@ -62,5 +62,11 @@ def test_variant_reads(tmp_path, variant):
             ("1" if "V1" in variant else None)
         assert _entry(case, "solvers/p_rgh/preconditioner/agglomerator", check=False) == \
             ("algebraicPair" if "Alg" in variant else None)
+        assert _entry(case, "solvers/p_rgh/preconditioner/mergeLevels", check=False) == \
+            ("2" if "C100" in variant else None)
+        assert _entry(case, "solvers/p_rgh/preconditioner/nCellsInCoarsestLevel",
+                      check=False) == ("100" if "C100" in variant else None)
+        assert _entry(case, "solvers/p_rgh/preconditioner/nFinestSweeps", check=False) == \
+            ("1" if "F1" in variant else None)
     assert _entry(case, 'solvers/"U.*"/solver') == \
         {"pcgGamgUsgs": "smoothSolver", "pcgGamgUgamg": "GAMG"}.get(variant, "PBiCGStab")

@@ -129,6 +129,18 @@ def _alg(body: str) -> str:
                         "smoother        DIC;\n            agglomerator    algebraicPair;")
 
 
+def _coarse(body: str, finest_sweeps: bool = False) -> str:
+    """Fewer, coarser GAMG levels: two pairings per level (mergeLevels 2,
+    about four cells per coarse cell), at most 100 cells in the coarsest
+    level (default 10); with finest_sweeps one smoothing sweep on the finest
+    level (nFinestSweeps, default 2)."""
+    extra = "\n            nCellsInCoarsestLevel 100;\n            mergeLevels     2;"
+    if finest_sweeps:
+        extra += "\n            nFinestSweeps   1;"
+    return body.replace("agglomerator    algebraicPair;",
+                        "agglomerator    algebraicPair;" + extra)
+
+
 VARIANTS: dict[str, tuple[str, str]] = {
     # name: (fvSolution text of p_rgh, p_rghFinal and U, description)
     "baseline": (_p(_GAMG) + _U_PBICG,
@@ -169,6 +181,12 @@ VARIANTS: dict[str, tuple[str, str]] = {
     "pcgGamgU7AlgLoose": (_p(_loose(_alg(_PCG_GAMG)))
                           + _U_PBICG7,
                           "pcgGamgU7Alg and pcgGamgU7Loose together"),
+    "pcgGamgU7AlgC100": (_p(_coarse(_alg(_PCG_GAMG))) + _U_PBICG7,
+                         "pcgGamgU7Alg with fewer, coarser levels: mergeLevels 2 (about "
+                         "four cells per coarse cell), 100 cells in the coarsest level"),
+    "pcgGamgU7AlgC100F1": (_p(_coarse(_alg(_PCG_GAMG), finest_sweeps=True)) + _U_PBICG7,
+                           "pcgGamgU7AlgC100 with one smoothing sweep on the finest "
+                           "level (nFinestSweeps 1; default 2)"),
     "pcgGamgUpbicgGamg7": (_p(_PCG_GAMG) + _U_PBICG_GAMG7,
                            "pcgGamgU7 with U preconditioned by a GAMG V-cycle "
                            "(GaussSeidel smoother)"),
@@ -177,7 +195,7 @@ VARIANTS: dict[str, tuple[str, str]] = {
 }
 
 # The variant tutorials/hopper3D/system/fvSolution has (tests/test_bench_solvers.py)
-TUTORIAL_DEFAULT = "pcgGamgU7Alg+renumbered"
+TUTORIAL_DEFAULT = "pcgGamgU7AlgC100F1+renumbered"
 
 _BLOCK = re.compile(r"\n    p_rgh\n    \{.*?\n    \"U\.\*\"\n    \{.*?\n    \}\n", re.S)
 
