@@ -50,7 +50,10 @@ def test_summary_from_the_studies():
         assert a["best"]["added"] <= a["tolerance"]
         assert a["best"]["speedup"] == max(v["speedup"] for v in a["variants"].values()
                                            if v["added"] <= a["tolerance"])
-    assert s["wedgeStepsOver3D"] > 1
+    # the tutorial's wedge against the 3D mesh at 2.5 mm (wedgeMesh.json)
+    wm = json.loads(R.WEDGEMESH_JSON.read_text())
+    assert s["wedgeStepsOver3D"] == wm["blockMesh"]["steps"] / wm["3D"]["steps"]
+    assert str(wm["blockMesh3"]["steps"]) in s["sources"]["wedgeStepsOver3D"]
     # the largest Courant number without sub-cycling at which every run of
     # the stability map is bounded and conservative: the semi-implicit
     # transport's, beyond the explicit limit of 1

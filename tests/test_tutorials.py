@@ -231,6 +231,46 @@ def test_hopper3d_snappy_smoke(case_dir):
     assert abs(t["outOther"][-1]) < 1e-12
 
 
+def _wedge_steps_to(case_dir, sub: str, end: float, n_correctors: str | None = None):
+    """tutorials/shortHopper6040 at its default 2.5 mm, prepared by its
+    Allrun, then the solver to END s (n_correctors: PIMPLE/nCorrectors
+    changed in the copy): the time steps [s] from the log."""
+    import re
+    from gsf.case import dictedit
+    from gsf.case.foamcase import copy_inputs
+    case = copy_inputs(TUTORIALS / "shortHopper6040", case_dir / sub)
+    subprocess.run(["bash", "-c", "./Allrun -prepare > log.Allrun 2>&1"], cwd=case.root,
+                   env=foam_env(), check=True)
+    cd = case.root / "system" / "controlDict"
+    cd.write_text(dictedit.set_entry(cd.read_text(), "endTime", f"{end:g}"))
+    if n_correctors:
+        fvs = case.root / "system" / "fvSolution"
+        fvs.write_text(dictedit.set_entry(fvs.read_text(), "PIMPLE/nCorrectors", n_correctors))
+    case.run("granularSegregationFoam")
+    log = (case.root / "log.granularSegregationFoam").read_text()
+    return np.array([float(v) for v in re.findall(r"\ndeltaT = (\S+)", log)])
+
+
+def test_wedge_step_is_the_courant_numbers(case_dir):
+    """shortHopper6040 at 2.5 mm (issue 16 point 5, validation/hopper3D/
+    report.md): with three PISO correctors, the setting before, the
+    momentum matrix's viscous coefficients over the cone's compressed cells
+    (0.6 mm at the orifice) leave a velocity error that grows from step to
+    step above about 1e-3 s, and the adjustable step hovers there from
+    t = 0.1 s (measured 1.00e-3 - 1.01e-3 s up to 0.6 s); with the
+    tutorial's five it is the Courant number's (measured 1.84e-3 -
+    1.88e-3 s from 0.17 to 0.26 s).  Over the last 50 steps to 0.3 s the
+    tutorial's step must stay above 1.5e-3 s, and three correctors' below
+    1.2e-3 s (the measure tells the two settings apart)."""
+    five = _wedge_steps_to(case_dir, "five", 0.3)
+    three = _wedge_steps_to(case_dir, "three", 0.3, "3")
+    print("five: %.3g-%.3g s, three: %.3g-%.3g s" % (five[-50:].min(), five[-50:].max(),
+                                                       three[-50:].min(), three[-50:].max()))
+    assert len(five) > 100 and len(three) > 100
+    assert five[-50:].min() > 1.5e-3
+    assert three[-50:].max() < 1.2e-3
+
+
 def _entry(text: str, key: str) -> str:
     from gsf.case import dictedit
     return dictedit.get(text, key) or ""
@@ -239,9 +279,10 @@ def _entry(text: str, key: str) -> str:
 def test_mu_i_option_sets_the_validated_numerics(case_dir):
     """shortHopper6040 -muI and hopper3D -muI (caseSetMuI, issue 12): the muI
     model with the cap 100, the full stress, maxCo 0.5 and maxDeltaT 1e-4 s,
-    and the orifice refined by default (the wedge's cone graded 8 times, the
-    3D orifice region at level 2); -refineOrifice still chooses; the
-    paper's constant stays the default."""
+    three PISO correctors (the wedge's default is five since issue 16
+    point 5), and the orifice refined by default (the wedge's cone graded 8
+    times, the 3D orifice region at level 2); -refineOrifice still
+    chooses; the paper's constant stays the default."""
     from gsf.case.foamcase import Case
 
     def prepare(name, sub, *args):
@@ -264,6 +305,7 @@ def test_mu_i_option_sets_the_validated_numerics(case_dir):
     assert _entry(gp, "viscousStress") == "full"
     assert float(_entry(cd, "maxDeltaT")) == 1e-4
     assert float(_entry(cd, "maxCo")) == 0.5
+    assert _entry((wedge / "system/fvSolution").read_text(), "PIMPLE/nCorrectors") == "3"
     uniform = prepare("shortHopper6040", "muI1", "-muI", "-coarse", "-refineOrifice", "1")
     plain = prepare("shortHopper6040", "paper", "-coarse")
     n8, n1, n0 = (Case(c).n_cells() for c in (wedge, uniform, plain))
@@ -271,6 +313,7 @@ def test_mu_i_option_sets_the_validated_numerics(case_dir):
     gp0 = (plain / "constant/granularProperties").read_text()
     assert _entry(gp0, "viscousStress") == "paper" and "constantCoeffs" in gp0
     assert float(_entry((plain / "system/controlDict").read_text(), "maxDeltaT")) == 0.01
+    assert _entry((plain / "system/fvSolution").read_text(), "PIMPLE/nCorrectors") == "5"
 
     fine = prepare("shortHopper6040", "muIfine", "-muI", "-fine")
     assert float(_entry((fine / "system/controlDict").read_text(), "maxDeltaT")) == 5e-5

@@ -203,7 +203,7 @@ def report(out: Path, w: dict, sc: dict | None) -> str:
 
 #: where the summary's values that bench/run does not measure come from
 FROZEN_CSV = PROJECT / "validation" / "bulkFlow" / "frozenSpeedup.csv"
-WEDGE3D_JSON = PROJECT / "validation" / "hopper3D" / "cell2.5mm" / "comparison.json"
+WEDGEMESH_JSON = PROJECT / "validation" / "hopper3D" / "wedgeMesh" / "wedgeMesh.json"
 STABILITY_CSV = PROJECT / "validation" / "stability" / "stability.csv"
 SOLVERS_JSON = PROJECT / "bench" / "solvers.json"
 
@@ -239,13 +239,23 @@ def _frozen_speedup() -> tuple[float | None, str]:
 
 
 def _wedge_steps() -> tuple[float | None, str]:
-    if not WEDGE3D_JSON.is_file():
-        return None, "validation/hopper3D/cell2.5mm/comparison.json missing"
-    d = json.loads(WEDGE3D_JSON.read_text())
-    v = d["wedge"]["steps"] / d["3D"]["steps"]
-    return v, (f"validation/hopper3D/cell2.5mm/comparison.json (gsf hopper3dreport): "
-               f"the short hopper at 2.5 mm, {d['wedge']['steps']} wedge steps against "
-               f"{d['3D']['steps']} in 3D")
+    """The tutorial's blockMesh wedge over the 3D mesh at 2.5 mm (gsf
+    wedgemesh), with the answer's change against the setting before."""
+    if not WEDGEMESH_JSON.is_file():
+        return None, "validation/hopper3D/wedgeMesh/wedgeMesh.json missing"
+    d = json.loads(WEDGEMESH_JSON.read_text())
+    w, before = d["blockMesh"], d.get("blockMesh3")
+    v = w["steps"] / d["3D"]["steps"]
+    src = (f"validation/hopper3D/wedgeMesh/wedgeMesh.json (gsf wedgemesh): the short hopper "
+           f"at 2.5 mm, {w['steps']} steps of the tutorial's blockMesh wedge against "
+           f"{d['3D']['steps']} in 3D")
+    if before:
+        c = d["curves"]
+        src += (f"; with three PISO correctors, the setting before, {before['steps']} "
+                f"steps; outflow curve {c['blockMesh_vs_blockMesh3']['rms']:.2g} RMS from that "
+                f"run's and {c['blockMesh_vs_blockMesh3SmallStep']['rms']:.2g} from three "
+                f"correctors' at a stable small step")
+    return v, src
 
 
 def _species_co() -> tuple[float | None, str]:

@@ -13,6 +13,14 @@ RMS and largest difference of the 20-bin outflow curves against each other
 and against the 3D run of validation/hopper3D), wedgeMesh.csv (the curves)
 and wedgeMesh.png.
 
+Two more runs of the blockMesh wedge with the tutorial's setting before
+issue 16 point 5, three PISO correctors instead of five: blockMesh3 at the
+adjustable step (at 2.5 mm the step hovers at the limit where the
+correctors' velocity error grows, below the Courant number's), and
+blockMesh3SmallStep with maxDeltaT 0.2 s/m times the cell size (5e-4 s at
+2.5 mm), where three correctors are stable: the answer of that setting
+without the instability.
+
 Usage: gsf wedgemesh OUTDIR [--cell 0.0025] [--reference-3d DIR] [--reuse]
 """
 from __future__ import annotations
@@ -27,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gsf.case import dictedit
 from gsf.case.foamcase import PROJECT, Case, copy_inputs, foam_env
 from gsf.mesh.hopper import FULL_SCALE
 from gsf.post import discharge as Dis
@@ -34,7 +43,8 @@ from gsf.post import discharge as Dis
 TUTORIAL = PROJECT / "tutorials" / "shortHopper6040"
 REFERENCE_3D = PROJECT / "validation" / "hopper3D" / "cell2.5mm"
 BINS = 20
-MESHERS = {"blockMesh": [], "gmsh": ["-gmsh"]}
+VARIANTS = {"blockMesh": [], "blockMesh3": [], "blockMesh3SmallStep": [], "gmsh": ["-gmsh"]}
+SMALL_STEP_PER_CELL = 0.2     # [s/m]: maxDeltaT of blockMesh3SmallStep over the cell size
 
 
 def run(case: Path, cell: float, opts: list[str]) -> float:
@@ -49,6 +59,21 @@ def run(case: Path, cell: float, opts: list[str]) -> float:
     wall = time.perf_counter() - t0
     (case / "wallTime").write_text(f"{wall:.3f}\n")
     return wall
+
+
+def setting_before(case: Path, cell: float, small_step: bool) -> None:
+    """The tutorial's setting before issue 16 point 5 in a copy: three
+    pressure correctors; small_step: maxDeltaT SMALL_STEP_PER_CELL * cell."""
+    fvs = case / "system" / "fvSolution"
+    text = fvs.read_text()
+    new = dictedit.set_entry(text, "PIMPLE/nCorrectors", "3")
+    if new == text:
+        raise RuntimeError(f"{fvs}: PIMPLE/nCorrectors not changed")
+    fvs.write_text(new)
+    if small_step:
+        cd = case / "system" / "controlDict"
+        cd.write_text(dictedit.set_entry(cd.read_text(), "maxDeltaT",
+                                         f"{SMALL_STEP_PER_CELL * cell:g}"))
 
 
 def orifice_row(case: Case, cell: float) -> int:
@@ -80,13 +105,15 @@ def main() -> None:
     res: dict = {"3D": {k: ref[k] for k in ("cells", "steps", "rate_kg_s", "end_time",
                                               "discharged")}}
     curves = {}
-    for name, opts in MESHERS.items():
+    for name, opts in VARIANTS.items():
         case = work / name
         if not a.reuse:
             if case.exists():
                 import shutil
                 shutil.rmtree(case)
             copy_inputs(TUTORIAL, case)
+            if name.startswith("blockMesh3"):
+                setting_before(case, a.cell, name == "blockMesh3SmallStep")
             wall = run(case, a.cell, opts)
         else:
             wall = float((case / "wallTime").read_text())
@@ -109,12 +136,21 @@ def main() -> None:
 
     res["curves"] = {"gmsh_vs_blockMesh": diff(curves["gmsh"], curves["blockMesh"]),
                      "blockMesh_vs_3D": diff(curves["blockMesh"], curve3d),
-                     "gmsh_vs_3D": diff(curves["gmsh"], curve3d)}
+                     "gmsh_vs_3D": diff(curves["gmsh"], curve3d),
+                     "blockMesh_vs_blockMesh3": diff(curves["blockMesh"], curves["blockMesh3"]),
+                     "blockMesh_vs_blockMesh3SmallStep":
+                         diff(curves["blockMesh"], curves["blockMesh3SmallStep"]),
+                     "blockMesh3_vs_blockMesh3SmallStep":
+                         diff(curves["blockMesh3"], curves["blockMesh3SmallStep"]),
+                     "blockMesh3_vs_3D": diff(curves["blockMesh3"], curve3d),
+                     "gmsh_vs_blockMesh3": diff(curves["gmsh"], curves["blockMesh3"])}
     (a.out / "wedgeMesh.json").write_text(json.dumps(res, indent=1) + "\n")
     with open(a.out / "wedgeMesh.csv", "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["dischargedFraction", "fines3D", "finesBlockMesh", "finesGmsh"])
-        for row in zip(x, curve3d, curves["blockMesh"], curves["gmsh"]):
+        w.writerow(["dischargedFraction", "fines3D", "finesBlockMesh", "finesGmsh",
+                    "finesBlockMesh3", "finesBlockMesh3SmallStep"])
+        for row in zip(x, curve3d, curves["blockMesh"], curves["gmsh"], curves["blockMesh3"],
+                       curves["blockMesh3SmallStep"]):
             w.writerow([f"{row[0]:.3f}"] + [f"{v:.6f}" for v in row[1:]])
 
     import matplotlib
@@ -123,10 +159,14 @@ def main() -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     ax.plot(x, curve3d, "ko-", ms=4, label=f"3D: {ref['steps']} steps, "
             f"{ref['rate_kg_s']:.3f} kg/s")
-    for name, st in (("blockMesh", "s--"), ("gmsh", "^-")):
+    labels = {"blockMesh": "blockMesh wedge", "gmsh": "gmsh wedge",
+              "blockMesh3": "blockMesh, 3 correctors",
+              "blockMesh3SmallStep": "blockMesh, 3 correctors, small step"}
+    for name, st in (("blockMesh", "s--"), ("gmsh", "^-"), ("blockMesh3", "x:"),
+                     ("blockMesh3SmallStep", "d-.")):
         r = res[name]
         ax.plot(x, curves[name], st, ms=4,
-                label=f"{name} wedge: {r['steps']} steps, {r['rate_kg_s']:.3f} kg/s")
+                label=f"{labels[name]}: {r['steps']} steps, {r['rate_kg_s']:.3f} kg/s")
     ax.set_xlabel("fraction of the inventory discharged")
     ax.set_ylabel("fines mass fraction of the outflow")
     ax.set_title(f"Short hopper, {1e3 * a.cell:g} mm cells: the two wedges and the 3D mesh",
