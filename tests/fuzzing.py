@@ -145,8 +145,11 @@ def mutations() -> list[Mutation]:
     add("air/rho above the grains", GP, set_(GP, "air/rho", "3000"), "error",
         "rho", "air", fast=True)
     bad_scalar(GP, "air/mu", ["0", "-1", "1e300"])
-    bad_scalar(GP, "fMax", ["0", "1", "1.2", "-0.5", "0.44"], names=("fMax",))
+    bad_scalar(GP, "fMax", ["0", "1.2", "-0.5", "0.44"], names=("fMax",))
     add("fMax 0.65", GP, set_(GP, "fMax", "0.65"), "valid")
+    # allowed since issue 12 (grains without a packing fraction: the
+    # dimensionless sandglass); the full suite still expected an error
+    add("fMax 1", GP, set_(GP, "fMax", "1"), "valid")
     add("fMax missing", GP, remove(GP, "fMax"), "error", "fMax")
     bad_scalar(GP, "solidsThreshold", ["0", "0.6", "1e300", "-1"])
     add("solidsThreshold above the bed's f", GP, set_(GP, "solidsThreshold", "0.5"),
@@ -220,11 +223,15 @@ def mutations() -> list[Mutation]:
     # controlDict
     bad_scalar(CD, "deltaT", ["0", "-1e-4", "1e300"], names=("deltaT",))
     # as the issue found it: a fixed step far above the adjusted one, the
-    # sub-cycles grow 9 -> 240 in a few steps (it was a SIGFPE)
+    # sub-cycles grow 9 -> 240 in a few steps (it was a SIGFPE).  With the
+    # tutorial's three PISO correctors the species' sub-cycle limit
+    # (maxSubCycles) stopped it first; with five (issue 16 point 5) the
+    # flow's runaway check (burstCheck) does, at t = 0.301 s: either message
+    # names the step, deltaT, that the user set
     add("deltaT fixed at 0.05", CD,
         lambda c: (set_(CD, "adjustTimeStep", "no")(c), set_(CD, "deltaT", "0.05")(c),
                    set_(CD, "endTime", "0.5")(c), set_(CD, "writeInterval", "0.1")(c)),
-        "error", "maxSubCycles", fast=True, runtime=True)
+        "error", "deltaT", fast=True, runtime=True)
     add("deltaT fixed at 5e-3", CD,
         lambda c: (set_(CD, "adjustTimeStep", "no")(c), set_(CD, "deltaT", "5e-3")(c),
                    set_(CD, "writeInterval", "5e-3")(c), set_(CD, "endTime", "0.011")(c)),
