@@ -107,3 +107,32 @@ def test_normal_discharge_does_not_trip(case_dir):
     log = proc.stdout + proc.stderr
     assert "Burst check: patches 1(top)" in log
     assert "Burst at" not in log and "Runaway" not in log
+
+
+def test_slipping_walls_do_not_raise_the_reference_speed(case_dir):
+    # The shortHopper6040 tutorial at 5 mm (Coulomb walls) at a fixed step
+    # of 0.05 s, about eight times the Courant number's: the flow runs away
+    # along the walls.  Their slip velocity is the flow's, so the reference
+    # is the free fall alone (sqrt(2 g H) over the 0.079 m cylinder and the
+    # cone: 1.7 m/s); counting the slipping walls made it 6759 m/s.  The
+    # solids it throws out of the top and the species' sub-cycles do not
+    # stop it first (maxLostFraction 1, maxSubCycles 1e6)
+    from builders import prepared_coarse_hopper
+    from gsf.case import dictedit
+    case = prepared_coarse_hopper(case_dir)
+    cd = case.root / "system" / "controlDict"
+    text = cd.read_text()
+    for key, value in (("adjustTimeStep", "no"), ("deltaT", "0.05"), ("endTime", "0.5"),
+                       ("writeInterval", "0.1")):
+        text = dictedit.set_entry(text, key, value)
+    cd.write_text(text.replace("\nfunctions", "\nburstCheck { maxLostFraction 1; }\n\nfunctions", 1))
+    fvs = case.root / "system" / "fvSolution"
+    fvs.write_text(dictedit.set_entry(fvs.read_text(), 'solvers/"f\\..*"/maxSubCycles', "1000000"))
+    proc = case.run("granularSegregationFoam", check=False, timeout=120)
+    log = proc.stdout + proc.stderr
+    m = re.search(r"Runaway flow at time (\S+): speed (\S+) m/s at \(([^)]*)\), "
+                  r"(\S+) times the reference speed (\S+) m/s", log)
+    assert proc.returncode != 0 and m, log[-3000:]
+    assert 1.0 < float(m.group(5)) < 2.5, m.group(0)
+    assert float(m.group(4)) > 100
+    assert max(_times(case)) < float(m.group(1))

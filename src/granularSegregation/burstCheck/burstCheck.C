@@ -28,6 +28,7 @@ License
 #include "inputChecks.H"
 #include "runState.H"
 #include "wallPolyPatch.H"
+#include "fixedValueFvPatchFields.H"
 #include "uniformDimensionedFields.H"
 #include "wordRes.H"
 
@@ -249,14 +250,20 @@ void Foam::burstCheck::check
     }
 
     // Fastest boundary that imposes its speed: moving walls and fixed
-    // inflows (not the open patches, whose speed follows the flow)
+    // inflows (not the open patches, whose speed follows the flow).  A wall
+    // imposes its speed only with a fixed value (noSlip, a moving or
+    // rotating wall): a slipping wall's (coulombWallFriction, slip,
+    // partialSlip) is the flow's, and a runaway along it would raise its
+    // own reference (measured: 6759 m/s on the Coulomb walls of the 5 mm
+    // hopper at a fixed step of 0.05 s, where free fall gives 1.7 m/s)
     scalar Ub = 0;
     forAll(U.boundaryField(), patchi)
     {
         const fvPatchVectorField& pU = U.boundaryField()[patchi];
         const bool imposed =
             isA<wallPolyPatch>(pU.patch().patch())
-         || (pU.fixesValue() && !pU.assignable());
+          ? bool(isA<fixedValueFvPatchVectorField>(pU))
+          : (pU.fixesValue() && !pU.assignable());
         if (imposed && !pU.coupled() && pU.size())
         {
             Ub = max(Ub, max(mag(pU)));

@@ -37,7 +37,10 @@ Description
     - the largest speed in the domain against the speed gravity can give
       over the domain's height plus the fastest moving wall or fixed inflow,
       U_ref = sqrt(2 |g| H) + max |U_b|: a time step that collapses
-      (Courant-limited) means a speed many times U_ref somewhere.
+      (Courant-limited) means a speed many times U_ref somewhere.  A wall
+      counts in U_b only with a fixed value (noSlip, a moving or rotating
+      wall): a slipping wall's velocity (coulombWallFriction, slip) is the
+      flow's own.
 
     Controls (system/controlDict, all optional):
     \verbatim
