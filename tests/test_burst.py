@@ -15,6 +15,11 @@ from builders import hopper_wedge
 from gsf.case import templates as T
 
 
+#: the runaway message: time, speed, place, ratio, reference speed
+RUNAWAY = re.compile(r"Runaway flow at time (\S+): speed (\S+) m/s at \(([^)]*)\), "
+                     r"(\S+) times the reference speed (\S+) m/s")
+
+
 def _upside_down_hopper(case_dir, end_time=0.5, write_interval=0.05,
                         burst=""):
     case = hopper_wedge(case_dir, end_time=end_time, mu=1.0)
@@ -89,8 +94,7 @@ def test_runaway_speed_stops_the_run(case_dir):
     case = _upside_down_hopper(case_dir, burst="maxLostFraction 1; maxSpeedRatio 0.3;")
     proc = case.run("granularSegregationFoam", check=False, timeout=120)
     log = proc.stdout + proc.stderr
-    m = re.search(r"Runaway flow at time (\S+): speed (\S+) m/s at \(([^)]*)\), "
-                  r"(\S+) times the reference speed (\S+) m/s", log)
+    m = RUNAWAY.search(log)
     assert m, log[-3000:]
     speed, ratio, uref = float(m.group(2)), float(m.group(4)), float(m.group(5))
     where = np.array([float(x) for x in m.group(3).split()])
@@ -130,8 +134,7 @@ def test_slipping_walls_do_not_raise_the_reference_speed(case_dir):
     fvs.write_text(dictedit.set_entry(fvs.read_text(), 'solvers/"f\\..*"/maxSubCycles', "1000000"))
     proc = case.run("granularSegregationFoam", check=False, timeout=120)
     log = proc.stdout + proc.stderr
-    m = re.search(r"Runaway flow at time (\S+): speed (\S+) m/s at \(([^)]*)\), "
-                  r"(\S+) times the reference speed (\S+) m/s", log)
+    m = RUNAWAY.search(log)
     assert proc.returncode != 0 and m, log[-3000:]
     assert 1.0 < float(m.group(5)) < 2.5, m.group(0)
     assert float(m.group(4)) > 100

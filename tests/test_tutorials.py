@@ -231,16 +231,15 @@ def test_hopper3d_snappy_smoke(case_dir):
     assert abs(t["outOther"][-1]) < 1e-12
 
 
-def _wedge_steps_to(case_dir, sub: str, end: float, n_correctors: str | None = None):
-    """tutorials/shortHopper6040 at its default 2.5 mm, prepared by its
-    Allrun, then the solver to END s (n_correctors: PIMPLE/nCorrectors
-    changed in the copy): the time steps [s] from the log."""
+def _wedge_steps_to(prepared, dst, end: float, n_correctors: str | None = None):
+    """A copy of the PREPARED shortHopper6040 case (mesh and initial
+    fields) run to END s (n_correctors: PIMPLE/nCorrectors changed in the
+    copy): the time steps [s] from the log."""
     import re
     from gsf.case import dictedit
-    from gsf.case.foamcase import copy_inputs
-    case = copy_inputs(TUTORIALS / "shortHopper6040", case_dir / sub)
-    subprocess.run(["bash", "-c", "./Allrun -prepare > log.Allrun 2>&1"], cwd=case.root,
-                   env=foam_env(), check=True)
+    from gsf.case.foamcase import Case
+    shutil.copytree(prepared, dst)
+    case = Case(dst)
     cd = case.root / "system" / "controlDict"
     cd.write_text(dictedit.set_entry(cd.read_text(), "endTime", f"{end:g}"))
     if n_correctors:
@@ -262,8 +261,12 @@ def test_wedge_step_is_the_courant_numbers(case_dir):
     1.88e-3 s from 0.17 to 0.26 s).  Over the last 50 steps to 0.3 s the
     tutorial's step must stay above 1.5e-3 s, and three correctors' below
     1.2e-3 s (the measure tells the two settings apart)."""
-    five = _wedge_steps_to(case_dir, "five", 0.3)
-    three = _wedge_steps_to(case_dir, "three", 0.3, "3")
+    from gsf.case.foamcase import copy_inputs
+    prepared = copy_inputs(TUTORIALS / "shortHopper6040", case_dir / "prepared").root
+    subprocess.run(["bash", "-c", "./Allrun -prepare > log.Allrun 2>&1"], cwd=prepared,
+                   env=foam_env(), check=True)
+    five = _wedge_steps_to(prepared, case_dir / "five", 0.3)
+    three = _wedge_steps_to(prepared, case_dir / "three", 0.3, "3")
     print("five: %.3g-%.3g s, three: %.3g-%.3g s" % (five[-50:].min(), five[-50:].max(),
                                                        three[-50:].min(), three[-50:].max()))
     assert len(five) > 100 and len(three) > 100
