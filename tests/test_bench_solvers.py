@@ -68,5 +68,7 @@ def test_variant_reads(tmp_path, variant):
                       check=False) == ("100" if "C100" in variant else None)
         assert _entry(case, "solvers/p_rgh/preconditioner/nFinestSweeps", check=False) == \
             ("1" if "F1" in variant else None)
+        assert _entry(case, "solvers/p_rgh/preconditioner/interpolateCorrection",
+                      check=False) == ("yes" if variant.endswith("Ic") else None)
     assert _entry(case, 'solvers/"U.*"/solver') == \
         {"pcgGamgUsgs": "smoothSolver", "pcgGamgUgamg": "GAMG"}.get(variant, "PBiCGStab")

@@ -141,6 +141,14 @@ def _coarse(body: str, finest_sweeps: bool = False) -> str:
                         "agglomerator    algebraicPair;" + extra)
 
 
+def _ic(body: str) -> str:
+    """The coarse correction interpolated on each finer level through the
+    matrix's own coefficients (interpolateCorrection yes; default no: the
+    correction is constant over each agglomerate)."""
+    return body.replace("agglomerator    algebraicPair;",
+                        "agglomerator    algebraicPair;\n            interpolateCorrection yes;")
+
+
 VARIANTS: dict[str, tuple[str, str]] = {
     # name: (fvSolution text of p_rgh, p_rghFinal and U, description)
     "baseline": (_p(_GAMG) + _U_PBICG,
@@ -187,6 +195,13 @@ VARIANTS: dict[str, tuple[str, str]] = {
     "pcgGamgU7AlgC100F1": (_p(_coarse(_alg(_PCG_GAMG), finest_sweeps=True)) + _U_PBICG7,
                            "pcgGamgU7AlgC100 with one smoothing sweep on the finest "
                            "level (nFinestSweeps 1; default 2)"),
+    "pcgGamgU7AlgC100Ic": (_p(_ic(_coarse(_alg(_PCG_GAMG)))) + _U_PBICG7,
+                           "pcgGamgU7AlgC100 with the coarse correction interpolated "
+                           "(interpolateCorrection yes)"),
+    "pcgGamgU7AlgC100F1Ic": (_p(_ic(_coarse(_alg(_PCG_GAMG), finest_sweeps=True)))
+                             + _U_PBICG7,
+                             "pcgGamgU7AlgC100F1 with the coarse correction interpolated "
+                             "(interpolateCorrection yes)"),
     "pcgGamgUpbicgGamg7": (_p(_PCG_GAMG) + _U_PBICG_GAMG7,
                            "pcgGamgU7 with U preconditioned by a GAMG V-cycle "
                            "(GaussSeidel smoother)"),
@@ -195,7 +210,7 @@ VARIANTS: dict[str, tuple[str, str]] = {
 }
 
 # The variant tutorials/hopper3D/system/fvSolution has (tests/test_bench_solvers.py)
-TUTORIAL_DEFAULT = "pcgGamgU7AlgC100F1+renumbered"
+TUTORIAL_DEFAULT = "pcgGamgU7AlgC100F1Ic+renumbered"
 
 _BLOCK = re.compile(r"\n    p_rgh\n    \{.*?\n    \"U\.\*\"\n    \{.*?\n    \}\n", re.S)
 
