@@ -6,6 +6,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 
 from gsf.bench.solvers import TUTORIAL_DEFAULT, VARIANTS, apply_variant
@@ -72,3 +73,47 @@ def test_variant_reads(tmp_path, variant):
                       check=False) == ("yes" if variant.endswith("Ic") else None)
     assert _entry(case, 'solvers/"U.*"/solver') == \
         {"pcgGamgUsgs": "smoothSolver", "pcgGamgUgamg": "GAMG"}.get(variant, "PBiCGStab")
+
+
+def _p_rgh_iterations(case: Case) -> tuple[int, int]:
+    """p_rgh's linear-solver iterations summed over the run, and the steps."""
+    import re
+    log = (case.root / "log.granularSegregationFoam").read_text()
+    its = [int(n) for n in re.findall(r"Solving for p_rgh,.*No Iterations (\d+)", log)]
+    return sum(its), len(re.findall(r"\nTime = ", log))
+
+
+def test_interpolated_coarse_correction_cuts_p_rgh_iterations(tmp_path):
+    """The tutorial's p_rgh V-cycle with its coarse correction interpolated
+    (interpolateCorrection yes, issue 16 point 1) needs fewer PCG
+    iterations than the same setting without it, for the same answer: the
+    8 mm snappyHexMesh hopper, 0.5 s of discharge from the fill (measured
+    775 against 1188 iterations over 115 steps, the discharged fraction
+    within 3e-8).  Iteration counts do not depend on the machine's load."""
+    from gsf.case import dictedit
+    from gsf.case.foamcase import run_allrun
+    from gsf.post.discharge import read_discharge
+    on = tmp_path / "on"
+    shutil.copytree(TUTORIAL.parents[1], on,
+                    ignore=shutil.ignore_patterns("[1-9]*", "processor*", "postProcessing",
+                                                  "log.*", "polyMesh", "triSurface"))
+    cd = on / "system" / "controlDict"
+    cd.write_text(dictedit.set_entry(cd.read_text(), "endTime", "0.5"))
+    run_allrun(on, "-cell 0.008 -np 1")
+    off = Case(tmp_path / "off")
+    off.root.mkdir()
+    for d in ("0", "constant", "system"):
+        shutil.copytree(on / d, off.root / d)
+    fvs = off.root / "system" / "fvSolution"
+    text = fvs.read_text()
+    assert text.count("interpolateCorrection yes;") == 1
+    fvs.write_text(text.replace("interpolateCorrection yes;", ""))
+    off.run("granularSegregationFoam")
+    (n_on, steps_on), (n_off, steps_off) = _p_rgh_iterations(Case(on)), _p_rgh_iterations(off)
+    assert abs(steps_on - steps_off) <= 1 and steps_off > 50, (steps_on, steps_off)
+    assert n_on < 0.8*n_off, (n_on, n_off)
+    a, b = read_discharge(on), read_discharge(off.root)
+    assert a["dischargedFraction"][-1] > 0.05
+    assert np.abs(a["dischargedFraction"]
+                  - np.interp(a["time"], b["time"], b["dischargedFraction"])).max() < 1e-5
+    assert np.abs(a["balanceError"]).max() < 1e-12
