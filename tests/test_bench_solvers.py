@@ -75,12 +75,13 @@ def test_variant_reads(tmp_path, variant):
         {"pcgGamgUsgs": "smoothSolver", "pcgGamgUgamg": "GAMG"}.get(variant, "PBiCGStab")
 
 
-def _p_rgh_iterations(case: Case) -> tuple[int, int]:
-    """p_rgh's linear-solver iterations summed over the run, and the steps."""
+def _p_rgh_iterations(case: Case) -> tuple[float, int]:
+    """p_rgh's linear-solver iterations per step (gsf.bench's own count), and
+    the steps."""
     import re
+    from gsf.bench.scale import solver_iterations
     log = (case.root / "log.granularSegregationFoam").read_text()
-    its = [int(n) for n in re.findall(r"Solving for p_rgh,.*No Iterations (\d+)", log)]
-    return sum(its), len(re.findall(r"\nTime = ", log))
+    return solver_iterations(log)["p_rgh"], len(re.findall(r"\nTime = ", log))
 
 
 def test_interpolated_coarse_correction_cuts_p_rgh_iterations(tmp_path):
@@ -88,8 +89,8 @@ def test_interpolated_coarse_correction_cuts_p_rgh_iterations(tmp_path):
     (interpolateCorrection yes, issue 16 point 1) needs fewer PCG
     iterations than the same setting without it, for the same answer: the
     8 mm snappyHexMesh hopper, 0.5 s of discharge from the fill (measured
-    775 against 1188 iterations over 115 steps, the discharged fraction
-    within 3e-8).  Iteration counts do not depend on the machine's load."""
+    775 against 1188 iterations over 115 steps, 6.7 and 10.3 per step,
+    the discharged fraction within 3e-8).  Iteration counts do not depend on the machine's load."""
     from gsf.case import dictedit
     from gsf.case.foamcase import run_allrun
     from gsf.post.discharge import read_discharge
